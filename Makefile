@@ -1,0 +1,47 @@
+# The two commands of the README: `make demo` and `make test`. Both install what is missing first.
+BUILD_DIR ?= build
+FUZZ_DIR ?= build-fuzz
+JOBS ?= $(shell nproc)
+FUZZ_SECONDS ?= 30
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all setup configure build demo test test-fast bench fuzz format clean
+
+all: build
+
+setup:
+	@scripts/setup-deps.sh
+
+configure: setup
+	@cmake -S . -B $(BUILD_DIR) -G Ninja $(CMAKE_FLAGS) > $(BUILD_DIR).configure.log 2>&1 || (cat $(BUILD_DIR).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+demo: build
+	@scripts/demo.sh $(BUILD_DIR)
+
+# The whole suite, every label. CI runs this.
+test: build
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# Everything but the tests labelled slow.
+test-fast: build
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) -LE slow
+
+bench: build
+	@scripts/bench.sh $(BUILD_DIR)
+
+# libFuzzer on every binary reader for FUZZ_SECONDS each; not part of `make test`.
+fuzz: setup
+	@cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang-15 -DCMAKE_CXX_COMPILER=clang++-15 -DTHREEFOLD_FUZZ=ON > $(FUZZ_DIR).configure.log 2>&1 \
+	  || (cat $(FUZZ_DIR).configure.log; exit 1)
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_targets
+	@scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+format:
+	@find host kernels model testbench tests -name '*.cpp' -o -name '*.hpp' -o -name '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD_DIR) $(FUZZ_DIR) $(BUILD_DIR).configure.log $(FUZZ_DIR).configure.log

@@ -1,0 +1,74 @@
+#include "cli/cli_support.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+namespace threefold::cli {
+
+void add_read_options(CLI::App& command, ReadOptions& options) {
+  command.add_flag("--skip-bad", options.skip_bad,
+                   "Skip bad records (truncated, outside the sensor, time going backwards, ...), "
+                   "count them and report them, instead of stopping at the first");
+  command
+      .add_option_function<std::string>(
+          "--sensor",
+          [&options](const std::string& size) {
+            int w = 0, h = 0;
+            if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0)
+              throw CLI::ValidationError("--sensor", "expected WIDTHxHEIGHT, e.g. 320x240");
+            options.width = w;
+            options.height = h;
+          },
+          "Sensor size WIDTHxHEIGHT; events outside it are bad records (default: from the file's "
+          "header, else unchecked)")
+      ->type_name("WxH");
+  const std::map<std::string, DatLayoutChoice> layouts{
+      {"auto", DatLayoutChoice::automatic}, {"cd", DatLayoutChoice::cd}, {"legacy", DatLayoutChoice::legacy}};
+  command.add_option("--dat-layout", options.dat_layout,
+                     "DAT record layout: cd (x:14 y:14 p:4), legacy (x:9 y:8 p:1, the seed's "
+                     "simulator) or auto (from the header and the records)")
+      ->transform(CLI::CheckedTransformer(layouts, CLI::ignore_case))
+      ->default_str("auto");
+  const std::map<std::string, TimeUnit> units{{"s", TimeUnit::seconds},
+                                              {"ms", TimeUnit::milliseconds},
+                                              {"us", TimeUnit::microseconds},
+                                              {"ns", TimeUnit::nanoseconds}};
+  command.add_option("--time-unit", options.time_unit, "Unit of the time column of text and CSV")
+      ->transform(CLI::CheckedTransformer(units, CLI::ignore_case))
+      ->default_str("us");
+  command.add_flag("--one-based", options.one_based,
+                   "Text and CSV coordinates start at 1 (e.g. moving_persons.stereo.txt)");
+  const std::map<std::string, PolarityEncoding> polarities{{"auto", PolarityEncoding::automatic},
+                                                           {"01", PolarityEncoding::zero_one},
+                                                           {"pm1", PolarityEncoding::minus_plus}};
+  command.add_option("--polarity", options.polarity,
+                     "Text polarity encoding: 01 (0 = OFF), pm1 (-1/+1) or auto")
+      ->transform(CLI::CheckedTransformer(polarities, CLI::ignore_case))
+      ->default_str("auto");
+  command.add_option("--left-camera", options.left_camera_id,
+                     "Camera id of the left camera in a text file's camera column")
+      ->default_val(0);
+}
+
+std::string with_commas(uint64_t value) {
+  std::string digits = std::to_string(value);
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3)
+    digits.insert(static_cast<size_t>(i), ",");
+  return digits;
+}
+
+std::string format_rate(double events_per_s) {
+  if (events_per_s >= 1e6) return fmt::format("{:.2f} Mev/s", events_per_s / 1e6);
+  if (events_per_s >= 1e3) return fmt::format("{:.1f} kev/s", events_per_s / 1e3);
+  return fmt::format("{:.0f} ev/s", events_per_s);
+}
+
+void report_bad_records(const EventReader& reader) {
+  const auto& log = reader.bad_records();
+  if (log.total() == 0) return;
+  fmt::print(stderr, "{}: skipped {} bad records:\n{}", reader.path().string(),
+             with_commas(log.total()), log.summary());
+}
+
+}  // namespace threefold::cli

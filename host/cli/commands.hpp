@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand registers itself on the application; main() only dispatches.
+#include <CLI/CLI.hpp>
+
+namespace threefold::cli {
+
+void add_info_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
+
+}  // namespace threefold::cli

@@ -1,0 +1,37 @@
+// threefold: one OpenCL kernel source, three builds, one verdict.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "io/stream_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "threefold: an HLS-style cycle model and kernel verifier for event-camera stereo on FPGAs.\n"
+      "The same OpenCL kernel source is built as golden C++, as OpenCL (PoCL) and as a SystemC\n"
+      "model; subcommands read event streams, run designs and compare the builds."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "threefold 0.1.0");
+  threefold::cli::add_info_command(app);
+  threefold::cli::add_convert_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const threefold::StreamError& e) {
+    fmt::print(stderr, "threefold: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "threefold: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

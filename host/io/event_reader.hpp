@@ -1,0 +1,54 @@
+#pragma once
+// The streaming interface every format reader implements: events in chunks, bounded memory.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/byte_source.hpp"
+#include "io/event.hpp"
+#include "io/read_options.hpp"
+#include "io/stream_error.hpp"
+#include "io/stream_format.hpp"
+
+namespace threefold {
+
+struct EventChunk {
+  std::vector<Event> events;
+  std::vector<float> ground_truth;  // one per event when the stream carries it, else empty
+  void clear() {
+    events.clear();
+    ground_truth.clear();
+  }
+};
+
+class EventReader {
+ public:
+  static constexpr size_t default_chunk_events = size_t{1} << 16;
+  virtual ~EventReader() = default;
+
+  // Replaces `chunk` with up to `max_events` further events; false once the stream is exhausted.
+  virtual bool read(EventChunk& chunk, size_t max_events = default_chunk_events) = 0;
+
+  const StreamHeader& header() const { return header_; }
+  const BadRecordLog& bad_records() const { return bad_records_; }
+  // Events whose time was held at the stream's newest time (EVT 3.0 TIME_LOW back-steps).
+  uint64_t held_time_events() const { return held_time_events_; }
+  const std::filesystem::path& path() const { return source_.path(); }
+
+ protected:
+  EventReader(ByteSource source, ReadOptions options)
+      : source_(std::move(source)), options_(options) {}
+
+  // Throws, or under --skip-bad counts the record; returns normally only when skipping.
+  void bad_record(FileLocation where, BadRecordKind kind, const std::string& reason);
+  void apply_geometry_options();
+
+  ByteSource source_;
+  ReadOptions options_;
+  StreamHeader header_;
+  BadRecordLog bad_records_;
+  uint64_t held_time_events_ = 0;
+};
+
+}  // namespace threefold

@@ -1,0 +1,295 @@
+#include "io/text_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+namespace threefold {
+namespace {
+
+constexpr size_t max_line_bytes = size_t{1} << 16;
+constexpr size_t polarity_sniff_bytes = size_t{1} << 16;
+constexpr size_t max_columns = 6;
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+using Fields = std::array<std::string_view, max_columns + 1>;
+
+// Splits a line into at most max_columns + 1 fields (one more than allowed means "too many").
+size_t split(std::string_view line, bool csv, Fields& fields) {
+  size_t count = 0;
+  if (csv) {
+    while (count <= max_columns) {
+      const size_t comma = line.find(',');
+      fields[count++] = trim(line.substr(0, comma));
+      if (comma == std::string_view::npos) break;
+      line.remove_prefix(comma + 1);
+    }
+    return count;
+  }
+  size_t i = 0;
+  while (count <= max_columns) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    if (i == line.size()) break;
+    size_t j = i;
+    while (j < line.size() && !is_space(line[j])) ++j;
+    fields[count++] = line.substr(i, j - i);
+    i = j;
+  }
+  return count;
+}
+
+bool looks_numeric(std::string_view field) {
+  return !field.empty() && (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-' ||
+                            field[0] == '+' || field[0] == '.');
+}
+
+template <typename T>
+bool parse_number(std::string_view field, T& value) {
+  if (!field.empty() && field[0] == '+') field.remove_prefix(1);
+  auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+  return ec == std::errc() && ptr == field.data() + field.size();
+}
+
+double unit_to_us(TimeUnit unit) {
+  switch (unit) {
+    case TimeUnit::seconds: return 1e6;
+    case TimeUnit::milliseconds: return 1e3;
+    case TimeUnit::microseconds: return 1.0;
+    case TimeUnit::nanoseconds: return 1e-3;
+  }
+  return 1.0;
+}
+
+class TextReader final : public EventReader {
+ public:
+  TextReader(ByteSource source, const PercentHeader& percent, StreamFormat format,
+             const ReadOptions& options)
+      : EventReader(std::move(source), options), csv_(format == StreamFormat::csv) {
+    header_.format = format;
+    header_.width = percent.width;
+    header_.height = percent.height;
+    if (percent.width && percent.height) header_.geometry_source = "header";
+    apply_geometry_options();
+    line_number_ = percent.lines.size();
+    max_x_ = header_.width ? *header_.width : std::numeric_limits<int64_t>::max();
+    max_y_ = header_.height ? *header_.height : std::numeric_limits<int64_t>::max();
+    columns_ = sniff_columns_and_polarity();
+    header_.has_camera_column = !csv_ && columns_ >= 5;
+    header_.has_ground_truth = !csv_ && columns_ >= 6;
+  }
+
+  bool read(EventChunk& chunk, size_t max_events) override {
+    chunk.clear();
+    chunk.events.reserve(max_events);
+    std::string_view line;
+    while (chunk.events.size() < max_events && next_line(line)) parse_line(line, chunk);
+    return !chunk.events.empty();
+  }
+
+ private:
+  // Reads the first lines (without consuming them) to learn the column count and the polarity
+  // encoding, so one pass can then parse the whole file.
+  size_t sniff_columns_and_polarity() {
+    auto bytes = source_.peek(polarity_sniff_bytes);
+    std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    size_t columns = 0;
+    bool saw_minus_one = false;
+    Fields fields;
+    while (!text.empty()) {
+      const size_t end = std::min(text.find('\n'), text.size());
+      const bool cut_by_window = end == text.size() && bytes.size() >= polarity_sniff_bytes;
+      std::string_view line = text.substr(0, end);
+      text.remove_prefix(std::min(end + 1, text.size()));
+      if (skippable(line) || cut_by_window) continue;
+      const size_t count = split(line, csv_, fields);
+      if (count < 4 || !looks_numeric(fields[0])) continue;
+      if (columns == 0) columns = count;
+      const std::string_view p = fields[csv_ ? 2 : 3];
+      saw_minus_one |= p == "-1";
+    }
+    if (options_.polarity == PolarityEncoding::automatic) {
+      minus_plus_ = saw_minus_one;
+      header_.detail = fmt::format("polarity {} (from the first lines)", minus_plus_ ? "-1/+1" : "0/1");
+    } else {
+      minus_plus_ = options_.polarity == PolarityEncoding::minus_plus;
+    }
+    return columns;
+  }
+
+  static bool skippable(std::string_view line) {
+    size_t i = 0;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    return i == line.size() || line[i] == '#' || line[i] == '%';
+  }
+
+  bool next_line(std::string_view& line) {
+    while (true) {
+      auto bytes = source_.available();
+      if (bytes.empty()) return false;
+      auto text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+      size_t end = text.find('\n');
+      if (end == std::string_view::npos) {
+        bytes = source_.peek(bytes.size() + max_line_bytes);
+        text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+        end = text.find('\n');
+        if (end == std::string_view::npos && text.size() > max_line_bytes) {
+          throw StreamError(path(), FileLocation::line(line_number_ + 1), BadRecordKind::bad_value,
+                            fmt::format("line longer than {} bytes: not a text event file",
+                                        max_line_bytes));
+        }
+        if (end == std::string_view::npos) end = text.size();  // last line without newline
+      }
+      line_storage_.assign(text.substr(0, end));
+      source_.consume(std::min(end + 1, text.size()));
+      ++line_number_;
+      if (skippable(line_storage_)) continue;
+      line = line_storage_;
+      return true;
+    }
+  }
+
+  void parse_line(std::string_view line, EventChunk& chunk) {
+    Fields f;
+    const size_t count = split(line, csv_, f);
+    const auto where = FileLocation::line(line_number_);
+    const bool first_data_line = !seen_data_line_;
+    seen_data_line_ = true;
+    if (first_data_line && count > 0 && !looks_numeric(f[0])) return;  // a column-name header
+    const size_t expected = columns_ == 0 ? count : columns_;
+    const bool count_ok = csv_ ? count == 4 : (count >= 4 && count <= 6);
+    if (!count_ok || count != expected) {
+      bad_record(where, BadRecordKind::wrong_column_count,
+                 fmt::format("{} columns, expected {}", count,
+                             csv_ ? "4 (x,y,p,t)" : fmt::format("{} (t x y p [camera [gt]])", expected)));
+      return;
+    }
+    const std::string_view t_field = csv_ ? f[3] : f[0];
+    const std::string_view x_field = csv_ ? f[0] : f[1];
+    const std::string_view y_field = csv_ ? f[1] : f[2];
+    const std::string_view p_field = csv_ ? f[2] : f[3];
+
+    int64_t t = 0;
+    if (!parse_time(t_field, t)) {
+      bad_record(where, BadRecordKind::bad_value, fmt::format("timestamp '{}' is not a number", t_field));
+      return;
+    }
+    int64_t x = 0, y = 0, p = 0;
+    if (!parse_number(x_field, x) || !parse_number(y_field, y) || !parse_number(p_field, p)) {
+      bad_record(where, BadRecordKind::bad_value,
+                 fmt::format("x, y, p '{} {} {}' are not integers", x_field, y_field, p_field));
+      return;
+    }
+    if (options_.one_based) {
+      --x;
+      --y;
+    }
+    if (x < 0 || y < 0 || x >= max_x_ || y >= max_y_) {
+      bad_record(where, BadRecordKind::outside_sensor,
+                 fmt::format("event at ({}, {}){} outside the {}", x, y,
+                             options_.one_based ? " (0-based)" : "",
+                             header_.width ? fmt::format("{}x{} sensor", max_x_, max_y_)
+                                           : std::string("range of 16-bit coordinates")));
+      return;
+    }
+    if (x > 0xFFFF || y > 0xFFFF) {
+      bad_record(where, BadRecordKind::outside_sensor, "coordinates beyond 65535");
+      return;
+    }
+    int8_t polarity;
+    if (!decode_polarity(p, polarity)) {
+      bad_record(where, BadRecordKind::bad_value,
+                 fmt::format("polarity {} (the file uses {} encoding)", p,
+                             minus_plus_ ? "-1/+1" : "0/1"));
+      return;
+    }
+    Camera camera = Camera::left;
+    if (count >= 5) {
+      int64_t id = 0;
+      if (!parse_number(f[4], id) || !camera_of(id, camera)) {
+        bad_record(where, BadRecordKind::bad_value,
+                   fmt::format("camera id '{}' (left is {}, right is {})", f[4],
+                               options_.left_camera_id,
+                               right_id_ ? std::to_string(*right_id_) : "the other one"));
+        return;
+      }
+    }
+    float ground_truth = 0;
+    if (count == 6 && !parse_number(f[5], ground_truth)) {
+      bad_record(where, BadRecordKind::bad_value, fmt::format("ground truth '{}' is not a number", f[5]));
+      return;
+    }
+    int64_t& last = last_t_[static_cast<size_t>(camera)];
+    if (t < last) {
+      bad_record(where, BadRecordKind::time_backwards,
+                 fmt::format("timestamp {} us after {} us{}", t, last,
+                             count >= 5 ? fmt::format(" on the {} camera", camera_name(camera)) : ""));
+      return;
+    }
+    last = t;
+    chunk.events.push_back(Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), polarity, camera});
+    if (count == 6) chunk.ground_truth.push_back(ground_truth);
+  }
+
+  bool parse_time(std::string_view field, int64_t& t) const {
+    const bool integral = field.find_first_of(".eE") == std::string_view::npos;
+    if (integral && options_.time_unit == TimeUnit::microseconds) return parse_number(field, t);
+    double value = 0;
+    if (!parse_number(field, value) || !std::isfinite(value)) return false;
+    t = static_cast<int64_t>(std::llround(value * unit_to_us(options_.time_unit)));
+    return true;
+  }
+
+  bool decode_polarity(int64_t p, int8_t& polarity) const {
+    if (minus_plus_) {
+      if (p != -1 && p != 1) return false;
+      polarity = static_cast<int8_t>(p);
+    } else {
+      if (p != 0 && p != 1) return false;
+      polarity = p == 1 ? 1 : -1;
+    }
+    return true;
+  }
+
+  bool camera_of(int64_t id, Camera& camera) {
+    if (id == options_.left_camera_id) {
+      camera = Camera::left;
+      return true;
+    }
+    if (!right_id_) right_id_ = id;
+    if (id != *right_id_) return false;
+    camera = Camera::right;
+    return true;
+  }
+
+  bool csv_;
+  size_t columns_ = 0;
+  bool minus_plus_ = false;
+  bool seen_data_line_ = false;
+  uint64_t line_number_ = 0;
+  std::string line_storage_;
+  int64_t max_x_ = 0, max_y_ = 0;
+  std::optional<int64_t> right_id_;
+  std::array<int64_t, 2> last_t_{std::numeric_limits<int64_t>::min(),
+                                 std::numeric_limits<int64_t>::min()};
+};
+
+}  // namespace
+
+std::unique_ptr<EventReader> make_text_reader(ByteSource source, const PercentHeader& header,
+                                              StreamFormat format, const ReadOptions& options) {
+  return std::make_unique<TextReader>(std::move(source), header, format, options);
+}
+
+}  // namespace threefold

@@ -1,0 +1,39 @@
+include(GoogleTest)
+
+# One function per kind of test binary: a GoogleTest executable whose tests are discovered with
+# an area/ prefix, a label and a timeout each.
+function(threefold_gtest name)
+  cmake_parse_arguments(T "" "AREA;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} threefold_test_support GTest::gtest_main
+                                        threefold_warnings)
+  gtest_discover_tests(${name}
+    TEST_PREFIX "${T_AREA}/"
+    DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
+               ENVIRONMENT "THREEFOLD_STREAMS_DIR=${THREEFOLD_STREAMS_DIR};THREEFOLD_SOURCE_DIR=${CMAKE_SOURCE_DIR};THREEFOLD_BINARY_DIR=${CMAKE_BINARY_DIR}")
+endfunction()
+
+add_library(threefold_test_support STATIC support/test_files.cpp)
+target_include_directories(threefold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_test_support PUBLIC threefold_io GTest::gtest)
+
+threefold_gtest(io_tests AREA io LABEL unit
+  SOURCES unit/io/bad_input_test.cpp unit/io/round_trip_test.cpp unit/io/evt_decoding_test.cpp
+          unit/io/stereo_source_test.cpp unit/io/recorded_streams_test.cpp
+  LIBS threefold_io)
+
+# The command-line program itself, run as a user would.
+add_test(NAME cli/info_streams
+         COMMAND ${CMAKE_COMMAND} -DTHREEFOLD=$<TARGET_FILE:threefold> -DSTREAMS=${THREEFOLD_STREAMS_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/info_streams.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_info_golden.cmake)
+set_tests_properties(cli/info_streams PROPERTIES LABELS unit TIMEOUT 60)
+
+add_subdirectory(bench)
+if(THREEFOLD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

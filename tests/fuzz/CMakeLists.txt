@@ -1,0 +1,11 @@
+# One libFuzzer target per binary reader. Built only with -DTHREEFOLD_FUZZ=ON and clang (make fuzz).
+add_custom_target(fuzz_targets)
+foreach(reader dat evt2 evt3)
+  add_executable(fuzz_${reader} fuzz_reader.cpp)
+  target_compile_definitions(fuzz_${reader} PRIVATE FUZZ_FORMAT=${reader})
+  target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${reader} PRIVATE threefold_io)
+  add_dependencies(fuzz_targets fuzz_${reader})
+endforeach()
+target_compile_options(threefold_io PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
