@@ -13,18 +13,30 @@ function(threefold_gtest name)
   gtest_discover_tests(${name}
     TEST_PREFIX "${T_AREA}/"
     DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-               ENVIRONMENT "THREEFOLD_STREAMS_DIR=${THREEFOLD_STREAMS_DIR};THREEFOLD_SOURCE_DIR=${CMAKE_SOURCE_DIR};THREEFOLD_BINARY_DIR=${CMAKE_BINARY_DIR}")
+    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 add_library(threefold_test_support STATIC support/test_files.cpp)
 target_include_directories(threefold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_test_support PUBLIC threefold_io GTest::gtest)
+target_compile_definitions(threefold_test_support PRIVATE
+  THREEFOLD_DEFAULT_STREAMS_DIR="${THREEFOLD_STREAMS_DIR}"
+  THREEFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  THREEFOLD_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 threefold_gtest(io_tests AREA io LABEL unit
   SOURCES unit/io/bad_input_test.cpp unit/io/round_trip_test.cpp unit/io/evt_decoding_test.cpp
-          unit/io/stereo_source_test.cpp unit/io/recorded_streams_test.cpp
+          unit/io/stereo_source_test.cpp unit/io/recorded_streams_test.cpp unit/io/rate_timeline_test.cpp
   LIBS threefold_io)
+
+threefold_gtest(stereo_tests AREA stereo LABEL unit
+  SOURCES unit/stereo/contract_test.cpp unit/stereo/simulator_test.cpp
+  LIBS threefold_stereo threefold_sim)
+
+threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120
+  SOURCES integration/reference_quality_test.cpp
+  LIBS threefold_stereo)
+add_dependencies(reference_quality_tests bundled_scene)
 
 # The command-line program itself, run as a user would.
 add_test(NAME cli/info_streams

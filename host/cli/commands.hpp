@@ -6,5 +6,8 @@ namespace threefold::cli {
 
 void add_info_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace threefold::cli

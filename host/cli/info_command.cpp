@@ -72,7 +72,7 @@ nlohmann::json camera_json(const CameraStats& s) {
 }
 
 template <typename Source>
-void accumulate(Source& source, FileReport& report, std::optional<RateTimeline>& timeline) {
+void accumulate(Source& source, FileReport& report, std::unique_ptr<RateTimeline>& timeline) {
   EventChunk chunk;
   while (source.read(chunk)) {
     report.stats.add(chunk.events);
@@ -124,10 +124,9 @@ void print_rate_summary(const RateTimeline& timeline) {
 
 void run_info(const InfoArgs& args) {
   std::vector<FileReport> reports;
-  std::optional<RateTimeline> timeline;
+  std::unique_ptr<RateTimeline> timeline;  // only with --rate
   auto make_timeline = [&] {
-    timeline.reset();
-    if (args.rate_bin_us > 0) timeline.emplace(args.rate_bin_us);
+    timeline = args.rate_bin_us > 0 ? std::make_unique<RateTimeline>(args.rate_bin_us) : nullptr;
   };
   nlohmann::json json_out = nlohmann::json::array();
 

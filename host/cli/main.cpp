@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "threefold 0.1.0");
   threefold::cli::add_info_command(app);
   threefold::cli::add_convert_command(app);
+  threefold::cli::add_sim_command(app);
+  threefold::cli::add_run_command(app);
+  threefold::cli::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

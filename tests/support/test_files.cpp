@@ -37,9 +37,12 @@ std::filesystem::path write_file(const std::string& name, const std::string& tex
 
 std::filesystem::path streams_dir() {
   const char* dir = std::getenv("THREEFOLD_STREAMS_DIR");
-  std::filesystem::path path = dir ? dir : "../shared/streams";
+  std::filesystem::path path = dir ? dir : THREEFOLD_DEFAULT_STREAMS_DIR;
   return std::filesystem::is_directory(path) ? path : std::filesystem::path{};
 }
+
+std::filesystem::path source_dir() { return THREEFOLD_SOURCE_DIR; }
+std::filesystem::path binary_dir() { return THREEFOLD_BINARY_DIR; }
 
 void append_text(std::vector<uint8_t>& bytes, const std::string& text) {
   bytes.insert(bytes.end(), text.begin(), text.end());

@@ -17,8 +17,11 @@ std::filesystem::path temp_dir();
 std::filesystem::path write_file(const std::string& name, const std::vector<uint8_t>& bytes);
 std::filesystem::path write_file(const std::string& name, const std::string& text);
 
-// The shared recordings; an empty path when the folder is missing.
+// The shared recordings ($THREEFOLD_STREAMS_DIR, else ../shared/streams beside the checkout);
+// an empty path when the folder is missing.
 std::filesystem::path streams_dir();
+std::filesystem::path source_dir();
+std::filesystem::path binary_dir();  // the build folder (holds threefold and scene/)
 
 // Little-endian appenders for building binary files.
 void append_text(std::vector<uint8_t>& bytes, const std::string& text);

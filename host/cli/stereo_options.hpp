@@ -1,0 +1,14 @@
+#pragma once
+// The algorithm's parameters as command-line options (defaults from kernels/stereo/stereo_config.h).
+#include <CLI/CLI.hpp>
+
+#include "stereo/stereo_params.hpp"
+#include "stereo/stereo_recording.hpp"
+
+namespace threefold::cli {
+
+void add_stereo_options(CLI::App& command, StereoParams& params);
+// The sensor size of the recording into params; prints where it came from when not a header.
+void adopt_sensor_size(const StereoRecording& recording, StereoParams& params);
+
+}  // namespace threefold::cli

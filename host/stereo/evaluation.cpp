@@ -1,0 +1,88 @@
+#include "stereo/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "io/stereo_source.hpp"
+
+namespace threefold {
+namespace {
+
+struct PixelTime {
+  int64_t t_us;
+  uint32_t xy;
+  bool operator==(const PixelTime&) const = default;
+};
+struct PixelTimeHash {
+  size_t operator()(const PixelTime& k) const {
+    return std::hash<uint64_t>{}(static_cast<uint64_t>(k.t_us) * 0x9E3779B97F4A7C15ull ^ k.xy);
+  }
+};
+
+void count(EvaluationResult& r, std::span<const DisparityEvent> events) {
+  r.disparity_events = events.size();
+  for (const DisparityEvent& e : events) {
+    if (e.disparity >= r.histogram.size()) r.histogram.resize(e.disparity + 1u, 0);
+    ++r.histogram[e.disparity];
+  }
+}
+
+}  // namespace
+
+std::vector<int> EvaluationResult::largest_peaks(size_t k) const {
+  std::vector<int> order(histogram.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return histogram[size_t(a)] > histogram[size_t(b)]; });
+  order.resize(std::min(k, order.size()));
+  return order;
+}
+
+EvaluationResult evaluate(std::span<const DisparityEvent> events) {
+  EvaluationResult r;
+  count(r, events);
+  r.without_truth = events.size();
+  return r;
+}
+
+EvaluationResult evaluate(std::span<const DisparityEvent> events,
+                          const std::filesystem::path& ground_truth, const ReadOptions& options) {
+  auto source = StereoSource::open_single(ground_truth, options);
+  if (!source.has_ground_truth()) {
+    throw StreamError(ground_truth, {}, BadRecordKind::wrong_column_count,
+                      "no ground-truth column (expected t x y p camera ground_truth)");
+  }
+  EvaluationResult r;
+  count(r, events);
+  std::unordered_map<PixelTime, float, PixelTimeHash> truth;
+  EventChunk chunk;
+  while (source.read(chunk)) {
+    for (size_t i = 0; i < chunk.events.size(); ++i) {
+      const Event& e = chunk.events[i];
+      if (e.camera != Camera::left) continue;
+      ++r.left_input_events;
+      truth[{e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16}] = chunk.ground_truth[i];
+    }
+  }
+  for (const DisparityEvent& e : events) {
+    const auto it = truth.find({e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16});
+    if (it == truth.end() || !std::isfinite(it->second)) {
+      ++r.without_truth;
+      continue;
+    }
+    const double error = std::abs(double(e.disparity) - double(it->second));
+    ++r.evaluated;
+    r.abs_error_sum += error;
+    r.within_one += error <= 1.0;
+    r.over_one += error > 1.0;
+    r.over_two += error > 2.0;
+    const auto bin = static_cast<size_t>(std::max(0L, std::lround(it->second)));
+    if (bin >= r.truth_histogram.size()) r.truth_histogram.resize(bin + 1, 0);
+    ++r.truth_histogram[bin];
+  }
+  return r;
+}
+
+}  // namespace threefold

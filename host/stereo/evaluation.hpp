@@ -1,0 +1,42 @@
+#pragma once
+// Quality metrics of DESIGN 2.5 against per-event ground truth.
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include "io/read_options.hpp"
+#include "stereo/stereo_params.hpp"
+
+namespace threefold {
+
+struct EvaluationResult {
+  uint64_t disparity_events = 0;
+  uint64_t evaluated = 0;         // disparity events with a ground-truth value
+  uint64_t without_truth = 0;     // no left event at (t, x, y), or its truth is NaN (noise)
+  uint64_t left_input_events = 0;  // 0 when no ground truth was given
+  uint64_t within_one = 0;        // |d - d_gt| <= 1
+  uint64_t over_one = 0;          // |d - d_gt| > 1
+  uint64_t over_two = 0;          // |d - d_gt| > 2
+  double abs_error_sum = 0;
+  std::vector<uint64_t> histogram;        // output events per disparity value
+  std::vector<uint64_t> truth_histogram;  // evaluated events per rounded true disparity
+
+  double match_rate() const { return evaluated ? double(within_one) / double(evaluated) : 0; }
+  double mean_abs_error() const { return evaluated ? abs_error_sum / double(evaluated) : 0; }
+  double one_pe() const { return evaluated ? double(over_one) / double(evaluated) : 0; }
+  double two_pe() const { return evaluated ? double(over_two) / double(evaluated) : 0; }
+  double density() const {
+    return left_input_events ? double(disparity_events) / double(left_input_events) : 0;
+  }
+  // The disparity values of the k largest histogram bins, largest first.
+  std::vector<int> largest_peaks(size_t k) const;
+};
+
+// Histogram only (no ground truth).
+EvaluationResult evaluate(std::span<const DisparityEvent> events);
+// With ground truth: a stereo text file whose sixth column is the true disparity of each event.
+EvaluationResult evaluate(std::span<const DisparityEvent> events,
+                          const std::filesystem::path& ground_truth, const ReadOptions& options);
+
+}  // namespace threefold

@@ -1,0 +1,57 @@
+#pragma once
+// The software reference (DESIGN 1, "Software" row of the paper's Table 1): aggregation, level
+// production and disparity for both cameras in the canonical order, event by event.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "stereo/disparity_matcher.hpp"
+#include "stereo/level_producer.hpp"
+#include "stereo/polarity_aggregator.hpp"
+
+namespace threefold {
+
+struct StageCounts {
+  uint64_t input_events = 0;
+  std::array<uint64_t, 2> input_per_camera{};
+  uint64_t aggregated_events = 0;  // = level events
+  uint64_t disparity_events = 0;
+};
+
+// Level production and disparity: the host stages every design shares.
+class HostStages {
+ public:
+  explicit HostStages(const StereoParams& params)
+      : levels_(params.width, params.height), matcher_(params) {}
+
+  void push(const PixelEvent& aggregated, std::vector<DisparityEvent>& out) {
+    DisparityEvent d;
+    if (matcher_.push(levels_.push(aggregated), d)) out.push_back(d);
+  }
+
+ private:
+  LevelProducer levels_;
+  DisparityMatcher matcher_;
+};
+
+class SoftwarePipeline {
+ public:
+  explicit SoftwarePipeline(const StereoParams& params);
+
+  // Events in the canonical merged order; appends the disparity events they produce.
+  void push(std::span<const Event> events, std::vector<DisparityEvent>& out);
+  // The end-of-stream flush (left camera first).
+  void finish(std::vector<DisparityEvent>& out);
+  const StageCounts& counts() const { return counts_; }
+
+ private:
+  void forward(std::vector<DisparityEvent>& out);
+
+  std::array<PolarityAggregator, 2> aggregators_;
+  HostStages host_;
+  std::vector<PixelEvent> aggregated_;
+  StageCounts counts_;
+};
+
+}  // namespace threefold
