@@ -22,6 +22,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(OpenCL REQUIRED)
 
 set(THREEFOLD_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
 set(THREEFOLD_STREAMS_DIR "${THREEFOLD_SHARED_DIR}/streams")

@@ -39,13 +39,15 @@ add_executable(threefold
   cli/main.cpp
   cli/cli_support.cpp
   cli/convert_command.cpp
+  cli/devices_command.cpp
   cli/eval_command.cpp
+  cli/verify_command.cpp
   cli/info_command.cpp
   cli/run_command.cpp
   cli/sim_command.cpp
   cli/stereo_options.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_io threefold_stereo threefold_sim CLI11::CLI11
+target_link_libraries(threefold PRIVATE threefold_io threefold_stereo threefold_sim threefold_runner CLI11::CLI11
                                         nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -57,3 +59,23 @@ add_custom_command(
   DEPENDS threefold
   COMMENT "Simulating the bundled stereo scene")
 add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
+
+# The seed designs' host programs and their golden backend (kernels compiled as C++ at run time).
+add_library(threefold_designs STATIC
+  designs/design_kernels.cpp
+  designs/seed_designs.cpp
+  golden/golden_kernels.cpp
+  golden/golden_library.cpp
+)
+target_include_directories(threefold_designs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_designs PUBLIC threefold_stereo PRIVATE ${CMAKE_DL_LIBS} threefold_warnings)
+target_compile_definitions(threefold_designs PRIVATE THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The PoCL backend: the same kernel files built by the OpenCL runtime.
+add_library(threefold_pocl STATIC pocl/opencl_device.cpp pocl/opencl_error.cpp pocl/pocl_kernels.cpp)
+target_include_directories(threefold_pocl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_pocl PUBLIC threefold_designs OpenCL::OpenCL PRIVATE threefold_warnings)
+
+# Every design on every build behind one call.
+add_library(threefold_runner STATIC designs/design_runner.cpp)
+target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs PRIVATE threefold_warnings)

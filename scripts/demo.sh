@@ -16,3 +16,6 @@ echo "== software reference: threefold run --design software"
 echo
 echo "== accuracy against the simulator's ground truth: threefold eval"
 "$tf" eval "$out/software.bin" "$scene/truth.txt"
+echo
+echo "== the seed's kernel designs: golden C++ and PoCL builds of the same kernel files, and the reference"
+"$tf" verify --design all --targets golden,pocl --truth "$scene/truth.txt" "$scene/left.dat" "$scene/right.dat"

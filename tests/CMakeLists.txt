@@ -3,22 +3,26 @@ include(GoogleTest)
 # One function per kind of test binary: a GoogleTest executable whose tests are discovered with
 # an area/ prefix, a label and a timeout each.
 function(threefold_gtest name)
-  cmake_parse_arguments(T "" "AREA;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "AREA;LABEL;TIMEOUT;FIXTURE" "SOURCES;LIBS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} threefold_test_support GTest::gtest_main
                                         threefold_warnings)
+  set(fixture_property "")
+  if(T_FIXTURE)
+    set(fixture_property FIXTURES_REQUIRED ${T_FIXTURE})
+  endif()
   gtest_discover_tests(${name}
     TEST_PREFIX "${T_AREA}/"
     DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ${fixture_property})
 endfunction()
 
-add_library(threefold_test_support STATIC support/test_files.cpp)
+add_library(threefold_test_support STATIC support/test_files.cpp support/recordings.cpp)
 target_include_directories(threefold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(threefold_test_support PUBLIC threefold_io GTest::gtest)
+target_link_libraries(threefold_test_support PUBLIC threefold_stereo GTest::gtest)
 target_compile_definitions(threefold_test_support PRIVATE
   THREEFOLD_DEFAULT_STREAMS_DIR="${THREEFOLD_STREAMS_DIR}"
   THREEFOLD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -37,6 +41,20 @@ threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120
   SOURCES integration/reference_quality_test.cpp
   LIBS threefold_stereo)
 add_dependencies(reference_quality_tests bundled_scene)
+
+find_program(THREEFOLD_CLANG NAMES clang-15 REQUIRED)
+threefold_gtest(kernel_syntax_tests AREA kernels LABEL unit
+  SOURCES unit/kernels/intel_branch_test.cpp)
+target_compile_definitions(kernel_syntax_tests PRIVATE THREEFOLD_CLANG="${THREEFOLD_CLANG}")
+
+# The PoCL tests need an OpenCL platform: one fixture checks it first.
+add_test(NAME pocl/platform_available COMMAND threefold devices)
+set_tests_properties(pocl/platform_available PROPERTIES LABELS pocl TIMEOUT 60 FIXTURES_SETUP opencl)
+
+threefold_gtest(pocl_equivalence_tests AREA pocl LABEL pocl TIMEOUT 600 FIXTURE opencl
+  SOURCES pocl/design_equivalence_test.cpp pocl/kernel_parameters_test.cpp
+  LIBS threefold_runner)
+add_dependencies(pocl_equivalence_tests bundled_scene)
 
 # The command-line program itself, run as a user would.
 add_test(NAME cli/info_streams

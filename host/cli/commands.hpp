@@ -4,10 +4,17 @@
 
 namespace threefold::cli {
 
+// Thrown by a command that finished its report but must end with a non-zero status.
+struct ExitStatus {
+  int status;
+};
+
 void add_info_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
+void add_devices_command(CLI::App& app);
 
 }  // namespace threefold::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   threefold::cli::add_sim_command(app);
   threefold::cli::add_run_command(app);
   threefold::cli::add_eval_command(app);
+  threefold::cli::add_verify_command(app);
+  threefold::cli::add_devices_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,6 +31,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const threefold::cli::ExitStatus& e) {
+    return e.status;
   } catch (const threefold::StreamError& e) {
     fmt::print(stderr, "threefold: {}\n", e.what());
     return 1;

@@ -1,58 +1,57 @@
 // threefold run: one design on one build over a stereo recording; writes disparity events.
 #include <fmt/format.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/stereo_options.hpp"
 #include "stereo/disparity_io.hpp"
-#include "stereo/software_pipeline.hpp"
 
 namespace threefold::cli {
 namespace {
 
 struct RunArgs {
   std::vector<std::filesystem::path> inputs;
-  std::string design = "software";
+  std::string target = "golden";
   std::filesystem::path output;
-  StereoParams params;
+  RunSpec spec;
   ReadOptions read;
-  bool json = false;
 };
 
-void run(const RunArgs& args) {
+void run(RunArgs& args) {
   const auto recording = load_stereo_recording(args.inputs, args.read);
-  StereoParams params = args.params;
-  adopt_sensor_size(recording, params);
-
-  std::vector<DisparityEvent> disparities;
-  const auto start = std::chrono::steady_clock::now();
-  SoftwarePipeline pipeline(params);
-  pipeline.push(recording.events, disparities);
-  pipeline.finish(disparities);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const StageCounts& counts = pipeline.counts();
+  adopt_sensor_size(recording, args.spec.config.params);
+  args.spec.target = *parse_target(args.target);
+  const StereoParams& params = args.spec.config.params;
+  const RunOutcome outcome = run_design(args.spec, recording.events);
+  const DesignRun& r = outcome.run;
 
   if (!args.output.empty()) {
     auto base = args.output;
     base.replace_extension();
     if (base.has_parent_path()) std::filesystem::create_directories(base.parent_path());
-    write_disparity_binary(base.string() + ".bin", disparities, params.width, params.height);
-    write_disparity_csv(base.string() + ".csv", disparities);
+    write_disparity_binary(base.string() + ".bin", r.disparities, params.width, params.height);
+    write_disparity_csv(base.string() + ".csv", r.disparities);
     fmt::print("wrote {}.bin and {}.csv\n", base.string(), base.string());
   }
-  fmt::print("design {} ({}x{}, deadline {} us, B = {}, D = {})\n", args.design, params.width,
-             params.height, params.deadline_us, params.block_radius, params.disparities);
-  fmt::print("  input events       {} (left {}, right {})\n", with_commas(counts.input_events),
-             with_commas(counts.input_per_camera[0]), with_commas(counts.input_per_camera[1]));
-  fmt::print("  aggregated events  {}\n", with_commas(counts.aggregated_events));
-  fmt::print("  disparity events   {}\n", with_commas(counts.disparity_events));
-  fmt::print("  wall time          {:.3f} ms\n", wall_s * 1e3);
+  const bool seed = args.spec.design != "software";
+  fmt::print("design {}{} ({}x{}, deadline {} us, B = {}, D = {})\n", args.spec.design,
+             seed ? fmt::format(" on {}", args.target) : "", params.width, params.height,
+             params.deadline_us, params.block_radius, params.disparities);
+  fmt::print("  ran as             {}\n", outcome.execution_mode);
+  fmt::print("  input events       {} (left {}, right {})\n", with_commas(r.counts.input_events),
+             with_commas(r.counts.input_per_camera[0]), with_commas(r.counts.input_per_camera[1]));
+  fmt::print("  {:<18} {}\n", r.device_stage == "levels" ? "level events" : "aggregated events",
+             with_commas(r.counts.aggregated_events));
+  fmt::print("  disparity events   {}\n", with_commas(r.counts.disparity_events));
+  if (seed) fmt::print("  kernel invocations {}\n", with_commas(r.kernel_invocations));
+  for (const auto& [channel, fill] : outcome.channel_max_fill)
+    fmt::print("  channel {:<10} max fill {}\n", channel, fill);
+  fmt::print("  wall time          {:.3f} ms\n", r.wall_s * 1e3);
   fmt::print("  display rate       {} (disparity events per second of wall time)\n",
-             format_rate(double(counts.disparity_events) / wall_s));
-  fmt::print("  input rate         {}\n", format_rate(double(counts.input_events) / wall_s));
+             format_rate(double(r.counts.disparity_events) / r.wall_s));
+  fmt::print("  input rate         {}\n", format_rate(double(r.counts.input_events) / r.wall_s));
 }
 
 }  // namespace
@@ -62,16 +61,24 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Run a design over a stereo recording and write its disparity events (OUT.bin, OUT.csv).\n"
+      "Designs: software (the CPU reference), and the seed's kernel designs simple, hostpipes,\n"
+      "combined, channels, built from kernels/stereo/<design>.cl as golden C++ or by PoCL.\n"
       "Input: LEFT RIGHT, or one file with a camera column.\n"
       "Examples:\n"
       "  threefold run --design software scene/left.dat scene/right.dat -o out/software\n"
-      "  threefold run --left-camera 1 --sensor 128x128 nstlogo_disp12-8-3.stereo.txt -o out/nst");
+      "  threefold run --design channels --target pocl scene/left.dat scene/right.dat\n"
+      "  threefold run --design simple --unroll 40 --left-camera 1 --sensor 128x128 nstlogo.txt");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
       ->required()->expected(1, 2)->check(CLI::ExistingFile);
-  cmd->add_option("--design", args->design, "Design to run")
-      ->check(CLI::IsMember({"software"}))->default_str("software");
+  args->spec.design = "software";
+  cmd->add_option("--design", args->spec.design, "Design to run")
+      ->check(CLI::IsMember({"software", "simple", "hostpipes", "combined", "channels"}))
+      ->default_str("software");
+  cmd->add_option("--target", args->target, "Build to run the design's kernels on")
+      ->check(CLI::IsMember({"golden", "pocl"}))->default_str("golden");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");
-  add_stereo_options(*cmd, args->params);
+  add_stereo_options(*cmd, args->spec.config.params);
+  add_kernel_options(*cmd, args->spec);
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run(*args); });
 }

@@ -17,6 +17,40 @@ void add_stereo_options(CLI::App& command, StereoParams& params) {
       ->check(CLI::Range(1, 256));
 }
 
+void add_kernel_options(CLI::App& command, RunSpec& spec) {
+  command
+      .add_option_function<std::vector<std::string>>(
+          "-D,--define",
+          [&spec](const std::vector<std::string>& items) {
+            for (const auto& item : items) {
+              const auto eq = item.find('=');
+              if (eq == std::string::npos || eq == 0)
+                throw CLI::ValidationError("-D", "expected NAME=VALUE, got '" + item + "'");
+              spec.config.extra_defines[item.substr(0, eq)] = item.substr(eq + 1);
+            }
+          },
+          "Kernel compile-time parameter NAME=VALUE (as for aoc); overrides the options below")
+      ->type_name("NAME=VALUE");
+  command.add_option("--unroll", spec.config.scan_unroll,
+                     "Unroll factor of the deadline scan's x loop (default: the full width)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--ca2p-depth", spec.config.ca2p_depth, "Declared depth of the ca2p channel")
+      ->default_val(spec.config.ca2p_depth)
+      ->check(CLI::PositiveNumber);
+  command.add_option("--packet-events", spec.config.packet_events,
+                     "Events per packet the host sends per kernel invocation")
+      ->default_val(spec.config.packet_events)
+      ->check(CLI::Range(1, 1 << 24));
+  const std::map<std::string, PoclMode> modes{{"auto", PoclMode::automatic},
+                                              {"concurrent", PoclMode::concurrent},
+                                              {"sequential", PoclMode::sequential}};
+  command.add_option("--pocl-mode", spec.pocl_mode,
+                     "PoCL: run channel-connected kernels concurrently (needs one worker thread "
+                     "each), sequentially (rings sized for a whole invocation), or auto")
+      ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case))
+      ->default_str("auto");
+}
+
 void adopt_sensor_size(const StereoRecording& recording, StereoParams& params) {
   params.width = recording.width;
   params.height = recording.height;

@@ -2,12 +2,15 @@
 // The algorithm's parameters as command-line options (defaults from kernels/stereo/stereo_config.h).
 #include <CLI/CLI.hpp>
 
+#include "designs/design_runner.hpp"
 #include "stereo/stereo_params.hpp"
 #include "stereo/stereo_recording.hpp"
 
 namespace threefold::cli {
 
 void add_stereo_options(CLI::App& command, StereoParams& params);
+// -D NAME=VALUE, --unroll, --ca2p-depth, --packet-events, --pocl-mode.
+void add_kernel_options(CLI::App& command, RunSpec& spec);
 // The sensor size of the recording into params; prints where it came from when not a header.
 void adopt_sensor_size(const StereoRecording& recording, StereoParams& params);
 

@@ -9,6 +9,7 @@ SoftwarePipeline::SoftwarePipeline(const StereoParams& params)
 
 void SoftwarePipeline::forward(std::vector<DisparityEvent>& out) {
   const size_t before = out.size();
+  if (aggregated_log_) aggregated_log_->insert(aggregated_log_->end(), aggregated_.begin(), aggregated_.end());
   for (const PixelEvent& a : aggregated_) host_.push(a, out);
   counts_.aggregated_events += aggregated_.size();
   counts_.disparity_events += out.size() - before;

@@ -44,6 +44,8 @@ class SoftwarePipeline {
   // The end-of-stream flush (left camera first).
   void finish(std::vector<DisparityEvent>& out);
   const StageCounts& counts() const { return counts_; }
+  // When set, every aggregated event is also appended here (for comparisons with designs).
+  void record_aggregated(std::vector<PixelEvent>* log) { aggregated_log_ = log; }
 
  private:
   void forward(std::vector<DisparityEvent>& out);
@@ -52,6 +54,7 @@ class SoftwarePipeline {
   HostStages host_;
   std::vector<PixelEvent> aggregated_;
   StageCounts counts_;
+  std::vector<PixelEvent>* aggregated_log_ = nullptr;
 };
 
 }  // namespace threefold

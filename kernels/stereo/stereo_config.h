@@ -37,7 +37,25 @@
 #define PACK_PC(p, cam) (((p) + 1) | ((cam) << 8))
 #define UNPACK_P(pc) (((pc) & 0xFF) - 1)
 #define UNPACK_CAM(pc) (((pc) >> 8) & 0xFF)
+/* Aggregated and level events in output buffers and channels: 4 ints (t, x | y << 16, value,
+ * camera); `simple` writes the paper's (t, x, y, acc). */
+#define AGG_STRIDE 4
 /* The terminator of output buffers and of channel streams. */
 #define END_MARK (-1)
+/* The time of an EMPTY pixel (the seed's INT_MAX): never older than any threshold. */
+#define EMPTY_TIME 0x7FFFFFFF
+
+/* The deadline scan's inner (x) loop unroll factor: the paper spends its area here. */
+#ifndef SCAN_UNROLL
+#define SCAN_UNROLL IMG_W
+#endif
+/* Depth of the hostpipes design's host pipes (set by the host and BSP on a real board). */
+#ifndef HOST_PIPE_DEPTH
+#define HOST_PIPE_DEPTH 64
+#endif
+/* Declared depth of the channels design's ca2p channel (aggregator -> pixel producer). */
+#ifndef CA2P_DEPTH
+#define CA2P_DEPTH 16
+#endif
 
 #endif

@@ -1,0 +1,199 @@
+// threefold verify: every build of a design on the same streams; bit-identical or not, and where.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <fstream>
+#include <optional>
+#include <tuple>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/stereo_options.hpp"
+#include "stereo/evaluation.hpp"
+
+namespace threefold::cli {
+namespace {
+
+struct VerifyArgs {
+  std::vector<std::filesystem::path> inputs;
+  std::string design = "all";
+  std::vector<std::string> targets{"golden", "pocl"};
+  std::filesystem::path truth;
+  std::filesystem::path json;
+  RunSpec spec;
+  ReadOptions read;
+};
+
+std::string show(const PixelEvent& e) {
+  return fmt::format("(t {} x {} y {} value {} {})", e.t_us, e.x, e.y, e.value, camera_name(e.camera));
+}
+std::string show(const DisparityEvent& e) {
+  return fmt::format("(t {} x {} y {} d {} sad {})", e.t_us, e.x, e.y, e.disparity, e.sad);
+}
+
+// "" when identical, else where the first difference is.
+template <typename T>
+std::string first_difference(const std::vector<T>& a, const std::vector<T>& b, std::string_view what,
+                             std::string_view name_a, std::string_view name_b) {
+  const size_t n = std::min(a.size(), b.size());
+  for (size_t i = 0; i < n; ++i)
+    if (!(a[i] == b[i]))
+      return fmt::format("{} #{}: {} {} vs {} {}", what, i, name_a, show(a[i]), name_b, show(b[i]));
+  if (a.size() != b.size())
+    return fmt::format("{}: {} has {}, {} has {} (the first {} agree)", what, name_a, a.size(),
+                       name_b, b.size(), n);
+  return "";
+}
+
+// The same events regardless of order: what a design whose host reorders the cameras' events
+// must still produce (aggregation is per camera, so only the interleaving may change).
+bool same_multiset(std::vector<PixelEvent> a, std::vector<PixelEvent> b) {
+  auto key = [](const PixelEvent& e) { return std::tuple(e.t_us, int(e.camera), e.y, e.x, e.value); };
+  auto less = [&](const PixelEvent& l, const PixelEvent& r) { return key(l) < key(r); };
+  std::sort(a.begin(), a.end(), less);
+  std::sort(b.begin(), b.end(), less);
+  return a == b;
+}
+
+struct Row {
+  std::string design, target, mode;
+  DesignRun run;
+  std::string difference;  // against the design's first target
+};
+
+void run_verify(VerifyArgs& args) {
+  const auto recording = load_stereo_recording(args.inputs, args.read);
+  adopt_sensor_size(recording, args.spec.config.params);
+  std::vector<std::string> designs;
+  if (args.design == "all") {
+    for (Design d : all_designs) designs.emplace_back(design_name(d));
+  } else {
+    designs.push_back(args.design);
+  }
+  std::vector<Target> targets;
+  for (const auto& t : args.targets) {
+    const auto target = parse_target(t);
+    if (!target) throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl)");
+    targets.push_back(*target);
+  }
+
+  RunSpec reference_spec = args.spec;
+  reference_spec.design = "software";
+  const DesignRun reference = run_design(reference_spec, recording.events).run;
+  std::optional<EvaluationResult> reference_quality;
+  if (!args.truth.empty()) reference_quality = evaluate(reference.disparities, args.truth, args.read);
+
+  std::vector<Row> rows;
+  bool all_identical = true;
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& design : designs) {
+    const size_t first = rows.size();
+    for (Target target : targets) {
+      RunSpec spec = args.spec;
+      spec.design = design;
+      spec.target = target;
+      fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
+      RunOutcome outcome = run_design(spec, recording.events);
+      Row row{design, std::string(target_name(target)), outcome.execution_mode, std::move(outcome.run), ""};
+      if (rows.size() > first) {
+        const Row& base = rows[first];
+        row.difference = first_difference(base.run.device_events, row.run.device_events,
+                                           base.run.device_stage + " event", base.target, row.target);
+        if (row.difference.empty())
+          row.difference = first_difference(base.run.disparities, row.run.disparities,
+                                            "disparity event", base.target, row.target);
+        all_identical &= row.difference.empty();
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  fmt::print(stderr, "{:40}\r", "");
+
+  const auto& p = args.spec.config.params;
+  fmt::print("threefold verify: {} input events ({}x{}, deadline {} us, B = {}, D = {})\n",
+             with_commas(recording.events.size()), p.width, p.height, p.deadline_us,
+             p.block_radius, p.disparities);
+  fmt::print("{:<10} {:<7} {:>11} {:>12} {:>11} {:>10}  {}\n", "design", "target", "events in",
+             "device out", "disparity", "identical", "vs software reference");
+  for (const Row& row : rows) {
+    const bool is_first = &row == &rows.front() || (&row - 1)->design != row.design;
+    const std::string identical = is_first ? "(base)" : row.difference.empty() ? "yes" : "NO";
+    std::string versus;
+    const bool same_as_reference = row.run.disparities == reference.disparities;
+    if (same_as_reference) {
+      versus = "identical";
+    } else if (!row.run.canonical_order && row.run.device_stage == "aggregated" &&
+               !same_multiset(row.run.device_events, reference.device_events)) {
+      versus = "DIFFERS: not the reference's aggregated events even as a multiset (BUG)";
+      all_identical = false;
+    } else if (reference_quality) {
+      const auto q = evaluate(row.run.disparities, args.truth, args.read);
+      versus = fmt::format("differs{}: match rate {:.2f}% vs {:.2f}% ({:+.2f} points)",
+                           row.run.canonical_order ? " (BUG: canonical order)" : " (non-canonical order)",
+                           100 * q.match_rate(), 100 * reference_quality->match_rate(),
+                           100 * (q.match_rate() - reference_quality->match_rate()));
+    } else {
+      versus = row.run.canonical_order
+                   ? "DIFFERS (BUG: canonical order)"
+                   : "same aggregated events, other order (non-canonical host); --truth compares";
+    }
+    if (!same_as_reference && row.run.canonical_order) all_identical = false;
+    fmt::print("{:<10} {:<7} {:>11} {:>12} {:>11} {:>10}  {}\n", row.design, row.target,
+               with_commas(row.run.counts.input_events),
+               fmt::format("{} {}", with_commas(row.run.counts.aggregated_events),
+                           row.run.device_stage == "levels" ? "lvl" : "agg"),
+               with_commas(row.run.counts.disparity_events), identical, versus);
+    if (!row.difference.empty()) fmt::print("    first difference: {}\n", row.difference);
+    json.push_back({{"design", row.design}, {"target", row.target}, {"mode", row.mode},
+                    {"input_events", row.run.counts.input_events},
+                    {"device_stage", row.run.device_stage},
+                    {"device_events", row.run.counts.aggregated_events},
+                    {"disparity_events", row.run.counts.disparity_events},
+                    {"identical_to_first_target", row.difference.empty()},
+                    {"first_difference", row.difference},
+                    {"identical_to_software_reference", same_as_reference}});
+  }
+  fmt::print("builds:\n");
+  for (const Row& row : rows)
+    if (row.target != "golden") fmt::print("  {:<10} {:<7} {}\n", row.design, row.target, row.mode);
+  if (!args.json.empty()) {
+    std::ofstream(args.json) << json.dump(2) << "\n";
+    fmt::print("wrote {}\n", args.json.string());
+  }
+  fmt::print("{}\n", all_identical ? "verdict: all builds bit-identical"
+                                   : "verdict: DIFFERENCES (see above)");
+  if (!all_identical) throw ExitStatus{3};
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify",
+      "Run a design (or all) on several builds over the same stereo recording and compare the\n"
+      "device's events and the disparity events bit for bit; also compare with the software\n"
+      "reference. Exit status 3 on any difference between builds (or a canonical-order design\n"
+      "that differs from the reference).\n"
+      "Examples:\n"
+      "  threefold verify --design all --targets golden,pocl scene/left.dat scene/right.dat\n"
+      "  threefold verify --design channels --truth scene/truth.txt scene/left.dat scene/right.dat");
+  cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
+      ->required()->expected(1, 2)->check(CLI::ExistingFile);
+  cmd->add_option("--design", args->design, "A design, or all")
+      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))->default_str("all");
+  cmd->add_option("--targets", args->targets, "Builds to compare, the first is the base")
+      ->delimiter(',')->default_str("golden,pocl");
+  cmd->add_option("--truth", args->truth,
+                  "Ground truth (t x y p camera d): compares match rates where a design differs "
+                  "from the reference")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--json", args->json, "Also write the table as JSON");
+  add_stereo_options(*cmd, args->spec.config.params);
+  add_kernel_options(*cmd, args->spec);
+  add_read_options(*cmd, args->read);
+  cmd->callback([args] { run_verify(*args); });
+}
+
+}  // namespace threefold::cli
