@@ -27,7 +27,7 @@ uint64_t fnv1a(const std::string& text, uint64_t hash = 1469598103934665603ull) 
 }
 
 constexpr const char* compiler = "g++";
-constexpr const char* compile_flags = "-std=c++17 -O2 -shared -fPIC -w";
+constexpr const char* compile_flags = "-std=c++17 -O3 -shared -fPIC -w";
 
 }  // namespace
 

@@ -173,7 +173,9 @@ typedef ::threefold::golden::int4 int4;
 #define PERSISTENT_ARRAY(T, name, n) static T name[n]
 #define KERNEL_MEMORY(T, name, n)
 #define STATE_PTR
-#define UNROLL(n) TF_PRAGMA(GCC unroll n)
+/* The unroll pragma is a hardware directive; on a CPU g++'s own vectoriser does far better than
+ * `#pragma GCC unroll` (5x on the deadline scan), so the golden build leaves it out. */
+#define UNROLL(n)
 #define MAKE_INT4(a, b, c, d) (int4{(a), (b), (c), (d)})
 #endif
 

@@ -10,12 +10,17 @@ PERSISTENT_ARRAY(int, rpol, NUM_SCR * FRAME_PIXELS);
 PERSISTENT_ARRAY(int, rtime, NUM_SCR * FRAME_PIXELS);
 
 /* Every pixel of camera `scr` whose newest event is older than `thr` leaves the memory as an
- * aggregated event, in row-major order: the per-event full-frame deadline scan. */
+ * aggregated event, in row-major order: the per-event full-frame deadline scan. The unrolled x
+ * loop checks a whole row at once (the comparators the paper spends its area on); only a row
+ * with an expired pixel pays for the emission loop, one pixel per iteration. */
 int expireOlderThan(int scr, int thr, __global int* restrict out, int lpe, STATE_PTR int* rpol,
                     STATE_PTR int* rtime) {
   const int base = scr * FRAME_PIXELS;
   for (int y = 0; y < IMG_H; y++) {
+    int row_expired = 0;
     UNROLL(SCAN_UNROLL)
+    for (int x = 0; x < IMG_W; x++) row_expired |= rtime[base + y * IMG_W + x] < thr;
+    if (row_expired == 0) continue;
     for (int x = 0; x < IMG_W; x++) {
       const int i = base + y * IMG_W + x;
       if (rtime[i] < thr) {
