@@ -28,5 +28,6 @@ set(THREEFOLD_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/
 set(THREEFOLD_STREAMS_DIR "${THREEFOLD_SHARED_DIR}/streams")
 
 add_subdirectory(host)
+add_subdirectory(model)
 enable_testing()
 add_subdirectory(tests)

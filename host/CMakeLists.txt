@@ -40,6 +40,7 @@ add_executable(threefold
   cli/cli_support.cpp
   cli/convert_command.cpp
   cli/devices_command.cpp
+  cli/estimate_command.cpp
   cli/eval_command.cpp
   cli/verify_command.cpp
   cli/info_command.cpp
@@ -47,7 +48,7 @@ add_executable(threefold
   cli/sim_command.cpp
   cli/stereo_options.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_io threefold_stereo threefold_sim threefold_runner CLI11::CLI11
+target_link_libraries(threefold PRIVATE threefold_io threefold_stereo threefold_sim threefold_runner threefold_model CLI11::CLI11
                                         nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -19,3 +19,6 @@ echo "== accuracy against the simulator's ground truth: threefold eval"
 echo
 echo "== the seed's kernel designs: golden C++ and PoCL builds of the same kernel files, and the reference"
 "$tf" verify --design all --targets golden,pocl --truth "$scene/truth.txt" "$scene/left.dat" "$scene/right.dat"
+echo
+echo "== Stratix V estimates of every design (threefold estimate; model/data holds the figures and their sources)"
+"$tf" estimate --design all --brief

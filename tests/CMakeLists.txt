@@ -47,6 +47,15 @@ threefold_gtest(kernel_syntax_tests AREA kernels LABEL unit
   SOURCES unit/kernels/intel_branch_test.cpp)
 target_compile_definitions(kernel_syntax_tests PRIVATE THREEFOLD_CLANG="${THREEFOLD_CLANG}")
 
+threefold_gtest(model_estimator_tests AREA model LABEL model TIMEOUT 120
+  SOURCES unit/model/estimator_test.cpp
+  LIBS threefold_model threefold_designs)
+
+# No figure specific to a design in the estimator's code or data: it reads everything from the IR.
+add_test(NAME model/no_design_specific_figures
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_no_design_figures.cmake)
+set_tests_properties(model/no_design_specific_figures PROPERTIES LABELS model TIMEOUT 30)
+
 # The PoCL tests need an OpenCL platform: one fixture checks it first.
 add_test(NAME pocl/platform_available COMMAND threefold devices)
 set_tests_properties(pocl/platform_available PROPERTIES LABELS pocl TIMEOUT 60 FIXTURES_SETUP opencl)

@@ -16,5 +16,6 @@ void add_run_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
+void add_estimate_command(CLI::App& app);
 
 }  // namespace threefold::cli

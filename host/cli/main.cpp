@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   threefold::cli::add_eval_command(app);
   threefold::cli::add_verify_command(app);
   threefold::cli::add_devices_command(app);
+  threefold::cli::add_estimate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

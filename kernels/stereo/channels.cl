@@ -53,9 +53,10 @@ __kernel void combinedAggregator(CHANNEL_ACCESS __global const int* restrict buf
     rpol[p] += UNPACK_P(pc);
     rtime[p] = ts;
   }
+  /* End of stream: left camera first. A loop, not two calls: one scan in hardware, not two. */
   if (flush == 1) {
-    expireOlderThan(WITH_CHANNELS CAMERA_LEFT, EMPTY_TIME, rpol, rtime);
-    expireOlderThan(WITH_CHANNELS CAMERA_RIGHT, EMPTY_TIME, rpol, rtime);
+    for (int scr = CAMERA_LEFT; scr < NUM_SCR; scr++)
+      expireOlderThan(WITH_CHANNELS scr, EMPTY_TIME, rpol, rtime);
   }
   int4 tx = MAKE_INT4(END_MARK, END_MARK, END_MARK, END_MARK);
   WRITE_CHANNEL(ca2p, tx);

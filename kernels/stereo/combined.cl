@@ -57,9 +57,10 @@ __kernel void combinedAggregatorOpenCLBlock(__global const int* restrict buffer,
     rpol[p] += UNPACK_P(pc);
     rtime[p] = ts;
   }
+  /* End of stream: left camera first. A loop, not two calls: one scan in hardware, not two. */
   if (flush == 1) {
-    lpe = expireOlderThan(CAMERA_LEFT, EMPTY_TIME, out, lpe, rpol, rtime);
-    lpe = expireOlderThan(CAMERA_RIGHT, EMPTY_TIME, out, lpe, rpol, rtime);
+    for (int scr = CAMERA_LEFT; scr < NUM_SCR; scr++)
+      lpe = expireOlderThan(scr, EMPTY_TIME, out, lpe, rpol, rtime);
   }
   out[lpe * AGG_STRIDE + 0] = END_MARK;
 }

@@ -44,8 +44,9 @@ __kernel void polarityAggregatorOpenCLPipe(HOST_PIPE_IN(int4, host_in),
   while (running) {
     if (READ_HOST_PIPE(host_in, &indata) == 0) {
       if (indata.x == END_MARK) {
-        expireOlderThan(CAMERA_LEFT, EMPTY_TIME, PASS_HOST_PIPE(device_out), rpol, rtime);
-        expireOlderThan(CAMERA_RIGHT, EMPTY_TIME, PASS_HOST_PIPE(device_out), rpol, rtime);
+        /* Left camera first; a loop, so that the flush is one scan in hardware. */
+        for (int scr = CAMERA_LEFT; scr < NUM_SCR; scr++)
+          expireOlderThan(scr, EMPTY_TIME, PASS_HOST_PIPE(device_out), rpol, rtime);
         int4 end = MAKE_INT4(END_MARK, END_MARK, END_MARK, END_MARK);
         WRITE_HOST_PIPE(device_out, &end);
         running = 0;

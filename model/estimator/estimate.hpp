@@ -1,0 +1,80 @@
+#pragma once
+// The static half of the model (DESIGN 4.1): per kernel, every loop with its trip count, II and
+// the reason for it, and its latency; resources by source in Quartus's units; an fmax estimate.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "estimator/cost_model.hpp"
+
+namespace llvm {
+class Module;
+}
+
+namespace threefold::model {
+
+struct LoopEstimate {
+  std::string kernel;
+  std::string location;  // file:line of the loop
+  int depth = 1;
+  std::optional<uint64_t> trip_count;  // nullopt: data-dependent
+  int ii = 1;
+  std::string ii_reason;
+  int latency_cycles = 0;
+  bool conditional = false;  // runs only on some iterations of its parent
+  std::vector<size_t> subloops;  // indices into KernelEstimate::loops
+  // Cycles of one invocation (trip * II + latency, with unconditional subloops), when known.
+  std::optional<double> cycles_per_invocation;
+};
+
+struct MemoryEstimate {
+  std::string name;
+  uint64_t words = 0;
+  int width_bits = 0;
+  int banks = 1;
+  int reads_per_bank = 0, writes_per_bank = 0;
+  int replicates = 1;
+  bool double_pumped = false;
+  int single_pumped_replicates = 1;  // what single pumping would need (for reports and tests)
+  int double_pumped_replicates = 1;
+  Resources resources;
+};
+
+struct ChannelEstimate {
+  std::string name;
+  int width_bits = 0;
+  int depth = 0;
+  std::string implementation;  // "registers", "M20K", or "host pipe" (its FIFO is in the BSP)
+  bool host_pipe = false;      // a kernel argument: the host is the other end
+  std::vector<std::string> writers, readers;  // kernels
+  Resources resources;
+};
+
+struct KernelEstimate {
+  std::string name;
+  std::vector<LoopEstimate> loops;
+  std::vector<MemoryEstimate> memories;
+  std::map<std::string, Resources> by_source;  // operators, pipeline registers, ...
+  Resources total;
+  double fmax_mhz = 0;
+  std::string fmax_reason;
+  std::optional<size_t> critical_loop;  // the loop that limits the kernel
+  std::optional<double> cycles_per_event;  // of the outermost data-dependent loop's iteration
+  std::string cycles_per_event_note;
+};
+
+struct DesignEstimate {
+  std::string design;
+  std::vector<KernelEstimate> kernels;
+  std::vector<ChannelEstimate> channels;
+  Resources kernels_total, board_support_package, total;
+  double fmax_mhz = 0;
+  std::string fmax_reason;
+  Device device;
+};
+
+DesignEstimate estimate_module(const std::string& design, llvm::Module& module, const CostModel& costs,
+                               const Device& device);
+
+}  // namespace threefold::model
