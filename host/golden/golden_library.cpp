@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <iterator>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 namespace threefold {
 namespace {
@@ -36,6 +38,16 @@ std::filesystem::path threefold_source_dir() {
   return THREEFOLD_DEFAULT_SOURCE_DIR;
 }
 
+uint64_t kernel_sources_hash(uint64_t seed) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(threefold_source_dir() / "kernels"))
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  uint64_t hash = seed;
+  for (const auto& file : files) hash = fnv1a(file.string() + read_text(file), hash);
+  return hash;
+}
+
 std::filesystem::path threefold_cache_dir() {
   if (const char* dir = std::getenv("THREEFOLD_CACHE_DIR")) return dir;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "threefold";
@@ -51,13 +63,10 @@ std::shared_ptr<GoldenLibrary> GoldenLibrary::load(const std::string& design,
 
   const auto root = threefold_source_dir();
   const auto entry = root / "host" / "golden" / "entries" / (design + "_entry.cpp");
-  const std::array<std::filesystem::path, 5> inputs{
-      entry, root / "kernels" / "stereo" / (design + ".cl"), root / "kernels" / "hls" / "hls.h",
-      root / "kernels" / "hls" / "golden_runtime.hpp", root / "kernels" / "stereo" / "stereo_config.h"};
   std::string command_defines;
   for (const auto& [name, value] : defines) command_defines += fmt::format(" -D{}={}", name, value);
-  uint64_t hash = fnv1a(std::string(compiler) + compile_flags + command_defines);
-  for (const auto& input : inputs) hash = fnv1a(read_text(input), hash);
+  const uint64_t hash = kernel_sources_hash(
+      fnv1a(read_text(entry), fnv1a(std::string(compiler) + compile_flags + command_defines)));
   const std::string key = fmt::format("golden-{}-{:016x}", design, hash);
   if (auto existing = loaded[key].lock()) return existing;
 

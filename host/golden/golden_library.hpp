@@ -2,6 +2,7 @@
 // The golden build of a kernel file: its entry shim compiled as C++ with the design's
 // compile-time parameters (-D NAME=VALUE), cached by a hash of everything that goes into it,
 // and loaded into the process.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -13,6 +14,9 @@ using KernelDefines = std::map<std::string, std::string>;
 
 // Where kernels/ and host/ are at run time: $THREEFOLD_SOURCE_DIR, else the build's source tree.
 std::filesystem::path threefold_source_dir();
+// A hash of every file under kernels/ (the kernel files and every header they can include), for
+// cache keys that go stale with any of them.
+uint64_t kernel_sources_hash(uint64_t seed = 1469598103934665603ull);
 // $THREEFOLD_CACHE_DIR, else $XDG_CACHE_HOME/threefold, else ~/.cache/threefold.
 std::filesystem::path threefold_cache_dir();
 

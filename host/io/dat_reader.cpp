@@ -32,14 +32,9 @@ class DatReader final : public EventReader {
  public:
   DatReader(ByteSource source, const PercentHeader& percent, const ReadOptions& options)
       : EventReader(std::move(source), options) {
-    header_.width = percent.width;
-    header_.height = percent.height;
-    if (percent.width && percent.height) header_.geometry_source = "header";
-    apply_geometry_options();
+    adopt_geometry(percent);
     read_type_and_size(percent);
     choose_layout(percent);
-    max_x_ = header_.width ? static_cast<uint32_t>(*header_.width) : ~0u;
-    max_y_ = header_.height ? static_cast<uint32_t>(*header_.height) : ~0u;
   }
 
   bool read(EventChunk& chunk, size_t max_events) override {
@@ -48,16 +43,8 @@ class DatReader final : public EventReader {
     Event* out = chunk.events.data();
     size_t n = 0;
     while (n < max_events) {
-      auto bytes = source_.peek(record_bytes);
-      if (bytes.size() < record_bytes) {
-        if (!bytes.empty()) {
-          const uint64_t at = source_.offset();
-          source_.consume(bytes.size());
-          bad_record(FileLocation::byte(at), BadRecordKind::truncated_record,
-                     fmt::format("truncated record: {} of {} bytes", bytes.size(), record_bytes));
-        }
-        break;
-      }
+      const auto bytes = whole_units(record_bytes, "record");
+      if (bytes.empty()) break;
       const size_t records = std::min(bytes.size() / record_bytes, max_events - n);
       n += legacy_ ? decode<true>(bytes.data(), records, out + n)
                    : decode<false>(bytes.data(), records, out + n);
@@ -145,7 +132,7 @@ class DatReader final : public EventReader {
         p = r.data >> 28;
       }
       int64_t t = time_base_ + r.t;
-      const bool ok = x < max_x_ && y < max_y_ && p <= 1 && t >= last_t_;
+      const bool ok = x < limit_x_ && y < limit_y_ && p <= 1 && t >= last_t_;
       if (!ok) [[unlikely]] {
         if (!accept_slow(r, x, y, p, t, source_.offset() + i * record_bytes)) continue;
       }
@@ -160,9 +147,9 @@ class DatReader final : public EventReader {
   bool accept_slow(const Record& r, uint32_t x, uint32_t y, uint32_t p, int64_t& t,
                    uint64_t offset) {
     const auto where = FileLocation::byte(offset);
-    if (x >= max_x_ || y >= max_y_) {
+    if (x >= limit_x_ || y >= limit_y_) {
       bad_record(where, BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, max_x_, max_y_));
+                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
       return false;
     }
     if (p > 1) {
@@ -184,7 +171,6 @@ class DatReader final : public EventReader {
   }
 
   bool legacy_ = false;
-  uint32_t max_x_ = 0, max_y_ = 0;
   int64_t last_t_ = std::numeric_limits<int64_t>::min();
   int64_t time_base_ = 0;
 };

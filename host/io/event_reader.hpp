@@ -7,6 +7,7 @@
 
 #include "io/byte_source.hpp"
 #include "io/event.hpp"
+#include "io/percent_header.hpp"
 #include "io/read_options.hpp"
 #include "io/stream_error.hpp"
 #include "io/stream_format.hpp"
@@ -42,13 +43,19 @@ class EventReader {
 
   // Throws, or under --skip-bad counts the record; returns normally only when skipping.
   void bad_record(FileLocation where, BadRecordKind kind, const std::string& reason);
-  void apply_geometry_options();
+  // Sensor size from the `%` header, overridden by the options; sets limit_x_ and limit_y_
+  // (unchecked, all ones, when unknown).
+  void adopt_geometry(const PercentHeader& percent);
+  // The buffered bytes from the current position, a whole number of `unit_bytes` or more; empty
+  // at the end. A partial unit at the end is consumed and reported as a truncated `unit_name`.
+  std::span<const uint8_t> whole_units(size_t unit_bytes, const char* unit_name);
 
   ByteSource source_;
   ReadOptions options_;
   StreamHeader header_;
   BadRecordLog bad_records_;
   uint64_t held_time_events_ = 0;
+  uint32_t limit_x_ = ~0u, limit_y_ = ~0u;
 };
 
 }  // namespace threefold

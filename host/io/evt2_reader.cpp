@@ -25,12 +25,7 @@ class Evt2Reader final : public EventReader {
   Evt2Reader(ByteSource source, const PercentHeader& percent, const ReadOptions& options)
       : EventReader(std::move(source), options) {
     header_.format = StreamFormat::evt2;
-    header_.width = percent.width;
-    header_.height = percent.height;
-    if (percent.width && percent.height) header_.geometry_source = "header";
-    apply_geometry_options();
-    max_x_ = header_.width ? static_cast<uint32_t>(*header_.width) : ~0u;
-    max_y_ = header_.height ? static_cast<uint32_t>(*header_.height) : ~0u;
+    adopt_geometry(percent);
   }
 
   bool read(EventChunk& chunk, size_t max_events) override {
@@ -39,16 +34,8 @@ class Evt2Reader final : public EventReader {
     Event* out = chunk.events.data();
     size_t n = 0;
     while (n < max_events) {
-      auto bytes = source_.peek(word_bytes);
-      if (bytes.size() < word_bytes) {
-        if (!bytes.empty()) {
-          const uint64_t at = source_.offset();
-          source_.consume(bytes.size());
-          bad_record(FileLocation::byte(at), BadRecordKind::truncated_record,
-                     fmt::format("truncated word: {} of {} bytes", bytes.size(), word_bytes));
-        }
-        break;
-      }
+      const auto bytes = whole_units(word_bytes, "word");
+      if (bytes.empty()) break;
       const size_t words = std::min(bytes.size() / word_bytes, max_events - n);
       const uint64_t base_offset = source_.offset();
       for (size_t i = 0; i < words; ++i) {
@@ -58,7 +45,7 @@ class Evt2Reader final : public EventReader {
         if (type <= cd_on) {
           const uint32_t x = (w >> 11) & 0x7FF, y = w & 0x7FF;
           const int64_t t = time_high_us_ | ((w >> 22) & 0x3F);
-          if (x < max_x_ && y < max_y_ && t >= last_t_) [[likely]] {
+          if (x < limit_x_ && y < limit_y_ && t >= last_t_) [[likely]] {
             last_t_ = t;
             out[n++] = Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y),
                              static_cast<int8_t>(type == cd_on ? 1 : -1), Camera::left};
@@ -102,16 +89,15 @@ class Evt2Reader final : public EventReader {
 
   void reject(uint32_t x, uint32_t y, int64_t t, uint64_t offset) {
     const auto where = FileLocation::byte(offset);
-    if (x >= max_x_ || y >= max_y_) {
+    if (x >= limit_x_ || y >= limit_y_) {
       bad_record(where, BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, max_x_, max_y_));
+                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
     } else {
       bad_record(where, BadRecordKind::time_backwards,
                  fmt::format("timestamp {} us after {} us", t, last_t_));
     }
   }
 
-  uint32_t max_x_ = 0, max_y_ = 0;
   int64_t time_high_us_ = 0;
   int64_t wrap_base_us_ = 0;
   int64_t last_t_ = std::numeric_limits<int64_t>::min();

@@ -33,12 +33,7 @@ class Evt3Reader final : public EventReader {
   Evt3Reader(ByteSource source, const PercentHeader& percent, const ReadOptions& options)
       : EventReader(std::move(source), options) {
     header_.format = StreamFormat::evt3;
-    header_.width = percent.width;
-    header_.height = percent.height;
-    if (percent.width && percent.height) header_.geometry_source = "header";
-    apply_geometry_options();
-    max_x_ = header_.width ? static_cast<uint32_t>(*header_.width) : ~0u;
-    max_y_ = header_.height ? static_cast<uint32_t>(*header_.height) : ~0u;
+    adopt_geometry(percent);
   }
 
   bool read(EventChunk& chunk, size_t max_events) override {
@@ -47,16 +42,8 @@ class Evt3Reader final : public EventReader {
     out_ = chunk.events.data();
     n_ = 0;
     while (n_ < max_events) {
-      auto bytes = source_.peek(word_bytes);
-      if (bytes.size() < word_bytes) {
-        if (!bytes.empty()) {
-          const uint64_t at = source_.offset();
-          source_.consume(bytes.size());
-          bad_record(FileLocation::byte(at), BadRecordKind::truncated_record,
-                     "truncated word: 1 of 2 bytes");
-        }
-        break;
-      }
+      const auto bytes = whole_units(word_bytes, "word");
+      if (bytes.empty()) break;
       const size_t words = bytes.size() / word_bytes;
       const uint64_t base_offset = source_.offset();
       size_t i = 0;
@@ -127,9 +114,9 @@ class Evt3Reader final : public EventReader {
 
   void emit(uint32_t x, uint32_t polarity, uint64_t offset) {
     int64_t t;
-    if (x >= max_x_ || y_ >= max_y_) [[unlikely]] {
+    if (x >= limit_x_ || y_ >= limit_y_) [[unlikely]] {
       bad_record(FileLocation::byte(offset), BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y_, max_x_, max_y_));
+                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y_, limit_x_, limit_y_));
       return;
     }
     if (!event_time(offset, t)) return;
@@ -147,7 +134,6 @@ class Evt3Reader final : public EventReader {
     base_x_ += width;
   }
 
-  uint32_t max_x_ = 0, max_y_ = 0;
   Event* out_ = nullptr;
   size_t n_ = 0;
   uint32_t y_ = 0;

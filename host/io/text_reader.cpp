@@ -78,10 +78,7 @@ class TextReader final : public EventReader {
              const ReadOptions& options)
       : EventReader(std::move(source), options), csv_(format == StreamFormat::csv) {
     header_.format = format;
-    header_.width = percent.width;
-    header_.height = percent.height;
-    if (percent.width && percent.height) header_.geometry_source = "header";
-    apply_geometry_options();
+    adopt_geometry(percent);
     line_number_ = percent.lines.size();
     max_x_ = header_.width ? *header_.width : std::numeric_limits<int64_t>::max();
     max_y_ = header_.height ? *header_.height : std::numeric_limits<int64_t>::max();

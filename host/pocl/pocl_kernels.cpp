@@ -22,10 +22,9 @@ std::string program_source(Design design) {
   const auto root = threefold_source_dir();
   const std::string file = fmt::format("stereo/{}.cl", design_name(design));
   uint64_t hash = 1469598103934665603ull;
-  for (const auto& path : {root / "kernels" / file, root / "kernels" / "hls" / "hls.h",
-                           root / "kernels" / "stereo" / "stereo_config.h",
-                           root / "host" / "pocl" / "host_pipe_endpoints.cl"})
-    for (unsigned char c : read_text(path)) hash = (hash ^ c) * 1099511628211ull;
+  for (unsigned char c : read_text(root / "host" / "pocl" / "host_pipe_endpoints.cl"))
+    hash = (hash ^ c) * 1099511628211ull;
+  hash = kernel_sources_hash(hash);
   std::string source = fmt::format("/* threefold sources {:016x} */\n#include \"{}\"\n", hash, file);
   if (design == Design::hostpipes) source += "#include \"pocl/host_pipe_endpoints.cl\"\n";
   return source;

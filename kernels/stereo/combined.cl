@@ -4,6 +4,7 @@
  * (t, x | y << 16, acc, camera), ended by -1. */
 #include "hls/hls.h"
 #include "stereo/stereo_config.h"
+#include "stereo/deadline_scan.h"
 
 #define FRAME_PIXELS (IMG_W * IMG_H)
 
@@ -14,11 +15,8 @@ int expireOlderThan(int scr, int thr, __global int* restrict out, int lpe, STATE
                     STATE_PTR int* rtime) {
   const int base = scr * FRAME_PIXELS;
   for (int y = 0; y < IMG_H; y++) {
-    /* The whole row's deadline check at once; the emission loop only for rows that need it. */
-    int row_expired = 0;
-    UNROLL(SCAN_UNROLL)
-    for (int x = 0; x < IMG_W; x++) row_expired |= rtime[base + y * IMG_W + x] < thr;
-    if (row_expired == 0) continue;
+    /* Only a row with an expired pixel pays for the emission loop, one pixel per iteration. */
+    if (!rowHasExpired(rtime, base + y * IMG_W, thr)) continue;
     for (int x = 0; x < IMG_W; x++) {
       const int i = base + y * IMG_W + x;
       if (rtime[i] < thr) {

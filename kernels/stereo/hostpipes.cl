@@ -4,6 +4,7 @@
  * t = -1 flushes both cameras (left first), sends (-1, -1, -1, -1) and ends the kernel. */
 #include "hls/hls.h"
 #include "stereo/stereo_config.h"
+#include "stereo/deadline_scan.h"
 
 #define FRAME_PIXELS (IMG_W * IMG_H)
 
@@ -14,11 +15,8 @@ void expireOlderThan(int scr, int thr, HOST_PIPE_OUT(int4, ch_out), STATE_PTR in
                      STATE_PTR int* rtime) {
   const int base = scr * FRAME_PIXELS;
   for (int y = 0; y < IMG_H; y++) {
-    /* The whole row's deadline check at once; the emission loop only for rows that need it. */
-    int row_expired = 0;
-    UNROLL(SCAN_UNROLL)
-    for (int x = 0; x < IMG_W; x++) row_expired |= rtime[base + y * IMG_W + x] < thr;
-    if (row_expired == 0) continue;
+    /* Only a row with an expired pixel pays for the emission loop, one pixel per iteration. */
+    if (!rowHasExpired(rtime, base + y * IMG_W, thr)) continue;
     for (int x = 0; x < IMG_W; x++) {
       const int i = base + y * IMG_W + x;
       if (rtime[i] < thr) {

@@ -3,6 +3,7 @@
  * (t, x, y, p); aggregated events 4 ints (t, x, y, acc). */
 #include "hls/hls.h"
 #include "stereo/stereo_config.h"
+#include "stereo/deadline_scan.h"
 
 #define FRAME_PIXELS (IMG_W * IMG_H)
 
@@ -17,10 +18,8 @@ int expireOlderThan(int scr, int thr, __global int* restrict out, int lpe, STATE
                     STATE_PTR int* rtime) {
   const int base = scr * FRAME_PIXELS;
   for (int y = 0; y < IMG_H; y++) {
-    int row_expired = 0;
-    UNROLL(SCAN_UNROLL)
-    for (int x = 0; x < IMG_W; x++) row_expired |= rtime[base + y * IMG_W + x] < thr;
-    if (row_expired == 0) continue;
+    /* Only a row with an expired pixel pays for the emission loop, one pixel per iteration. */
+    if (!rowHasExpired(rtime, base + y * IMG_W, thr)) continue;
     for (int x = 0; x < IMG_W; x++) {
       const int i = base + y * IMG_W + x;
       if (rtime[i] < thr) {
