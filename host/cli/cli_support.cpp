@@ -23,11 +23,13 @@ void add_read_options(CLI::App& command, ReadOptions& options) {
           "Sensor size WIDTHxHEIGHT; events outside it are bad records (default: from the file's "
           "header, else unchecked)")
       ->type_name("WxH");
-  const std::map<std::string, DatLayoutChoice> layouts{
-      {"auto", DatLayoutChoice::automatic}, {"cd", DatLayoutChoice::cd}, {"legacy", DatLayoutChoice::legacy}};
-  command.add_option("--dat-layout", options.dat_layout,
-                     "DAT record layout: cd (x:14 y:14 p:4), legacy (x:9 y:8 p:1, the seed's "
-                     "simulator) or auto (from the header and the records)")
+  const std::map<std::string, DatLayoutChoice> layouts{{"auto", DatLayoutChoice::automatic},
+                                                       {"cd", DatLayoutChoice::cd},
+                                                       {"legacy", DatLayoutChoice::legacy}};
+  command
+      .add_option("--dat-layout", options.dat_layout,
+                  "DAT record layout: cd (x:14 y:14 p:4), legacy (x:9 y:8 p:1, the seed's "
+                  "simulator) or auto (from the header and the records)")
       ->transform(CLI::CheckedTransformer(layouts, CLI::ignore_case))
       ->default_str("auto");
   const std::map<std::string, TimeUnit> units{{"s", TimeUnit::seconds},
@@ -42,12 +44,14 @@ void add_read_options(CLI::App& command, ReadOptions& options) {
   const std::map<std::string, PolarityEncoding> polarities{{"auto", PolarityEncoding::automatic},
                                                            {"01", PolarityEncoding::zero_one},
                                                            {"pm1", PolarityEncoding::minus_plus}};
-  command.add_option("--polarity", options.polarity,
-                     "Text polarity encoding: 01 (0 = OFF), pm1 (-1/+1) or auto")
+  command
+      .add_option("--polarity", options.polarity,
+                  "Text polarity encoding: 01 (0 = OFF), pm1 (-1/+1) or auto")
       ->transform(CLI::CheckedTransformer(polarities, CLI::ignore_case))
       ->default_str("auto");
-  command.add_option("--left-camera", options.left_camera_id,
-                     "Camera id of the left camera in a text file's camera column")
+  command
+      .add_option("--left-camera", options.left_camera_id,
+                  "Camera id of the left camera in a text file's camera column")
       ->default_val(0);
 }
 

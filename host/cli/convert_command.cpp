@@ -26,12 +26,14 @@ void run_convert(const ConvertArgs& args) {
   std::optional<StreamFormat> format;
   if (!args.to.empty()) {
     format = parse_stream_format(args.to);
-    if (!format) throw CLI::ValidationError("--to", "expected dat, dat-cd, dat-legacy, text or csv");
+    if (!format)
+      throw CLI::ValidationError("--to", "expected dat, dat-cd, dat-legacy, text or csv");
   } else {
     format = format_for_extension(args.output);
     if (!format)
-      throw CLI::ValidationError("--to", fmt::format("cannot tell the output format from '{}'; pass --to",
-                                                     args.output.string()));
+      throw CLI::ValidationError(
+          "--to",
+          fmt::format("cannot tell the output format from '{}'; pass --to", args.output.string()));
   }
 
   const bool pair = !args.left.empty();
@@ -51,9 +53,10 @@ void run_convert(const ConvertArgs& args) {
   std::optional<Camera> only;
   if (!args.camera.empty()) only = args.camera == "left" ? Camera::left : Camera::right;
   if (stereo && !text_out && !only) {
-    throw CLI::ValidationError("--camera", fmt::format("stereo input, but {} holds one camera: pass "
-                                                       "--camera left or --camera right",
-                                                       stream_format_name(*format)));
+    throw CLI::ValidationError("--camera",
+                               fmt::format("stereo input, but {} holds one camera: pass "
+                                           "--camera left or --camera right",
+                                           stream_format_name(*format)));
   }
 
   WriteOptions write;
@@ -113,8 +116,10 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("--to", args->to, "Output format: dat (= dat-cd), dat-legacy, text, csv");
   cmd->add_option("--camera", args->camera, "Keep only this camera of stereo input")
       ->check(CLI::IsMember({"left", "right"}));
-  cmd->add_option("--left", args->left, "Left camera file (stereo pair input)")->check(CLI::ExistingFile);
-  cmd->add_option("--right", args->right, "Right camera file (stereo pair input)")->check(CLI::ExistingFile);
+  cmd->add_option("--left", args->left, "Left camera file (stereo pair input)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--right", args->right, "Right camera file (stereo pair input)")
+      ->check(CLI::ExistingFile);
   add_read_options(*cmd, args->read);
   cmd->callback([args] {
     if (args->left.empty() != args->right.empty())

@@ -16,7 +16,8 @@ void add_devices_command(CLI::App& app) {
     const auto& device = OpenClDevice::instance();
     fmt::print("device          {}\n", device.name());
     fmt::print("worker threads  {}\n", device.compute_units());
-    fmt::print("kernel cache    {}\n", std::getenv("POCL_CACHE_DIR") ? std::getenv("POCL_CACHE_DIR") : "(PoCL default)");
+    fmt::print("kernel cache    {}\n",
+               std::getenv("POCL_CACHE_DIR") ? std::getenv("POCL_CACHE_DIR") : "(PoCL default)");
   });
 }
 

@@ -24,11 +24,16 @@ struct EstimateArgs {
 using model::DesignEstimate;
 using model::Resources;
 
-std::string percent(double used, double available) { return fmt::format("{:.1f}%", 100 * used / available); }
+std::string percent(double used, double available) {
+  return fmt::format("{:.1f}%", 100 * used / available);
+}
 
 nlohmann::json resources_json(const Resources& r) {
-  return {{"alms", r.alms}, {"registers", r.registers}, {"m20k_blocks", r.m20k_blocks},
-          {"memory_bits", r.m20k_bits}, {"dsp_blocks", r.dsp_blocks}};
+  return {{"alms", r.alms},
+          {"registers", r.registers},
+          {"m20k_blocks", r.m20k_blocks},
+          {"memory_bits", r.m20k_bits},
+          {"dsp_blocks", r.dsp_blocks}};
 }
 
 nlohmann::json to_json(const DesignEstimate& d) {
@@ -36,106 +41,146 @@ nlohmann::json to_json(const DesignEstimate& d) {
   for (const auto& k : d.kernels) {
     nlohmann::json loops = nlohmann::json::array(), memories = nlohmann::json::array(), sources;
     for (const auto& l : k.loops)
-      loops.push_back({{"location", l.location}, {"depth", l.depth},
-                       {"trip_count", l.trip_count ? nlohmann::json(*l.trip_count) : nlohmann::json("data-dependent")},
-                       {"ii", l.ii}, {"ii_reason", l.ii_reason}, {"latency_cycles", l.latency_cycles},
-                       {"conditional", l.conditional},
-                       {"cycles_per_invocation", l.cycles_per_invocation ? nlohmann::json(*l.cycles_per_invocation) : nullptr}});
+      loops.push_back(
+          {{"location", l.location},
+           {"depth", l.depth},
+           {"trip_count",
+            l.trip_count ? nlohmann::json(*l.trip_count) : nlohmann::json("data-dependent")},
+           {"ii", l.ii},
+           {"ii_reason", l.ii_reason},
+           {"latency_cycles", l.latency_cycles},
+           {"conditional", l.conditional},
+           {"cycles_per_invocation",
+            l.cycles_per_invocation ? nlohmann::json(*l.cycles_per_invocation) : nullptr}});
     for (const auto& m : k.memories)
-      memories.push_back({{"name", m.name}, {"words", m.words}, {"width_bits", m.width_bits}, {"banks", m.banks},
-                          {"reads_per_bank", m.reads_per_bank}, {"writes_per_bank", m.writes_per_bank},
-                          {"replicates", m.replicates}, {"double_pumped", m.double_pumped},
+      memories.push_back({{"name", m.name},
+                          {"words", m.words},
+                          {"width_bits", m.width_bits},
+                          {"banks", m.banks},
+                          {"reads_per_bank", m.reads_per_bank},
+                          {"writes_per_bank", m.writes_per_bank},
+                          {"replicates", m.replicates},
+                          {"double_pumped", m.double_pumped},
                           {"resources", resources_json(m.resources)}});
     for (const auto& [source, r] : k.by_source) sources[source] = resources_json(r);
-    kernels.push_back({{"name", k.name}, {"loops", loops}, {"memories", memories}, {"by_source", sources},
-                       {"total", resources_json(k.total)}, {"fmax_mhz", k.fmax_mhz}, {"fmax_reason", k.fmax_reason},
-                       {"cycles_per_event", k.cycles_per_event ? nlohmann::json(*k.cycles_per_event) : nullptr},
-                       {"cycles_per_event_note", k.cycles_per_event_note}});
+    kernels.push_back(
+        {{"name", k.name},
+         {"loops", loops},
+         {"memories", memories},
+         {"by_source", sources},
+         {"total", resources_json(k.total)},
+         {"fmax_mhz", k.fmax_mhz},
+         {"fmax_reason", k.fmax_reason},
+         {"cycles_per_event", k.cycles_per_event ? nlohmann::json(*k.cycles_per_event) : nullptr},
+         {"cycles_per_event_note", k.cycles_per_event_note}});
   }
   nlohmann::json channels = nlohmann::json::array();
   for (const auto& c : d.channels)
-    channels.push_back({{"name", c.name}, {"width_bits", c.width_bits}, {"depth", c.depth},
-                        {"implementation", c.implementation}, {"writers", c.writers}, {"readers", c.readers},
+    channels.push_back({{"name", c.name},
+                        {"width_bits", c.width_bits},
+                        {"depth", c.depth},
+                        {"implementation", c.implementation},
+                        {"writers", c.writers},
+                        {"readers", c.readers},
                         {"resources", resources_json(c.resources)}});
-  return {{"design", d.design}, {"device", d.device.name}, {"kernels", kernels}, {"channels", channels},
+  return {{"design", d.design},
+          {"device", d.device.name},
+          {"kernels", kernels},
+          {"channels", channels},
           {"kernels_total", resources_json(d.kernels_total)},
           {"board_support_package", resources_json(d.board_support_package)},
-          {"total", resources_json(d.total)}, {"fmax_mhz", d.fmax_mhz}, {"fmax_reason", d.fmax_reason}};
+          {"total", resources_json(d.total)},
+          {"fmax_mhz", d.fmax_mhz},
+          {"fmax_reason", d.fmax_reason}};
 }
 
 void print_design(const DesignEstimate& d, bool brief) {
   const auto& dev = d.device;
-  fmt::print("design {} on {} (fmax {:.0f} MHz: {})\n", d.design, dev.name, d.fmax_mhz, d.fmax_reason);
-  fmt::print("  {:<28} {:>9} {:>10} {:>7} {:>11} {:>5}\n", "", "ALMs", "registers", "M20K", "memory bits", "DSPs");
+  fmt::print("design {} on {} (fmax {:.0f} MHz: {})\n", d.design, dev.name, d.fmax_mhz,
+             d.fmax_reason);
+  fmt::print("  {:<28} {:>9} {:>10} {:>7} {:>11} {:>5}\n", "", "ALMs", "registers", "M20K",
+             "memory bits", "DSPs");
   auto row = [&](const std::string& name, const Resources& r) {
-    fmt::print("  {:<28} {:>9.0f} {:>10.0f} {:>7.0f} {:>11.0f} {:>5.0f}\n", name, r.alms, r.registers,
-               r.m20k_blocks, r.m20k_bits, r.dsp_blocks);
+    fmt::print("  {:<28} {:>9.0f} {:>10.0f} {:>7.0f} {:>11.0f} {:>5.0f}\n", name, r.alms,
+               r.registers, r.m20k_blocks, r.m20k_bits, r.dsp_blocks);
   };
   for (const auto& k : d.kernels) {
     row("kernel " + k.name, k.total);
     if (!brief)
       for (const auto& [source, r] : k.by_source) row("    " + source, r);
   }
-  for (const auto& c : d.channels) row(fmt::format("channel {} ({})", c.name, c.implementation), c.resources);
+  for (const auto& c : d.channels)
+    row(fmt::format("channel {} ({})", c.name, c.implementation), c.resources);
   row("board support package", d.board_support_package);
   row("total", d.total);
-  fmt::print("  {:<28} {:>9} {:>10} {:>7} {:>11} {:>5}\n", "utilisation", percent(d.total.alms, dev.alms),
-             percent(d.total.registers, dev.registers), percent(d.total.m20k_blocks, dev.m20k_blocks),
+  fmt::print("  {:<28} {:>9} {:>10} {:>7} {:>11} {:>5}\n", "utilisation",
+             percent(d.total.alms, dev.alms), percent(d.total.registers, dev.registers),
+             percent(d.total.m20k_blocks, dev.m20k_blocks),
              percent(d.total.m20k_bits, dev.m20k_blocks * dev.m20k_bits_per_block),
              percent(d.total.dsp_blocks, dev.dsp_blocks));
   if (brief) return;
-  fmt::print("  loops\n    {:<24} {:<16} {:>5} {:>8} {:>12}  {}\n", "kernel", "where", "trip", "II", "latency", "II because");
+  fmt::print("  loops\n    {:<24} {:<16} {:>5} {:>8} {:>12}  {}\n", "kernel", "where", "trip", "II",
+             "latency", "II because");
   for (const auto& k : d.kernels)
     for (const auto& l : k.loops)
       fmt::print("    {:<24} {:<16} {:>5} {:>8} {:>12}  {}{}\n", k.name,
                  std::string(size_t(2 * (l.depth - 1)), ' ') + l.location,
-                 l.trip_count ? std::to_string(*l.trip_count) : "data", l.ii, l.latency_cycles, l.ii_reason,
-                 l.conditional ? " [conditional]" : "");
+                 l.trip_count ? std::to_string(*l.trip_count) : "data", l.ii, l.latency_cycles,
+                 l.ii_reason, l.conditional ? " [conditional]" : "");
   fmt::print("  memories\n");
   for (const auto& k : d.kernels)
     for (const auto& m : k.memories)
-      fmt::print("    {:<24} {:<10} {:>7} x {:>2} bits, {} bank(s), {}R/{}W per bank, {} replicate(s) {} "
-                 "(single-pumped would need {}), {:.0f} M20K\n",
-                 k.name, m.name, m.words, m.width_bits, m.banks, m.reads_per_bank, m.writes_per_bank,
-                 m.replicates, m.double_pumped ? "double-pumped" : "single-pumped", m.single_pumped_replicates,
-                 m.resources.m20k_blocks);
+      fmt::print(
+          "    {:<24} {:<10} {:>7} x {:>2} bits, {} bank(s), {}R/{}W per bank, {} replicate(s) {} "
+          "(single-pumped would need {}), {:.0f} M20K\n",
+          k.name, m.name, m.words, m.width_bits, m.banks, m.reads_per_bank, m.writes_per_bank,
+          m.replicates, m.double_pumped ? "double-pumped" : "single-pumped",
+          m.single_pumped_replicates, m.resources.m20k_blocks);
   if (!d.channels.empty()) fmt::print("  channels\n");
   for (const auto& c : d.channels)
-    fmt::print("    {:<10} {} bits x depth {}, {}; written by {}, read by {}{}\n", c.name, c.width_bits,
-               c.host_pipe ? std::string("(set by the host)") : std::to_string(c.depth), c.implementation, fmt::join(c.writers, ", "), fmt::join(c.readers, ", "),
-               c.writers.size() == 1 && c.readers.size() == 1 ? "" : "  (NOT one writer and one reader)");
+    fmt::print(
+        "    {:<10} {} bits x depth {}, {}; written by {}, read by {}{}\n", c.name, c.width_bits,
+        c.host_pipe ? std::string("(set by the host)") : std::to_string(c.depth), c.implementation,
+        fmt::join(c.writers, ", "), fmt::join(c.readers, ", "),
+        c.writers.size() == 1 && c.readers.size() == 1 ? "" : "  (NOT one writer and one reader)");
   for (const auto& k : d.kernels)
     if (k.cycles_per_event)
-      fmt::print("  {} cycles per event: {:.0f} ({:.2f} M events/s at {:.0f} MHz){}{}\n", k.name, *k.cycles_per_event,
-                 d.fmax_mhz / *k.cycles_per_event, d.fmax_mhz, k.cycles_per_event_note.empty() ? "" : "; ",
-                 k.cycles_per_event_note);
+      fmt::print("  {} cycles per event: {:.0f} ({:.2f} M events/s at {:.0f} MHz){}{}\n", k.name,
+                 *k.cycles_per_event, d.fmax_mhz / *k.cycles_per_event, d.fmax_mhz,
+                 k.cycles_per_event_note.empty() ? "" : "; ", k.cycles_per_event_note);
 }
 
 void print_paper_comparison(const std::vector<DesignEstimate>& estimates) {
   std::ifstream in(model::model_data_dir() / "paper_table1.json");
   const auto paper = nlohmann::json::parse(in);
   fmt::print("\nagainst the paper's Table 1 (whole design, board infrastructure included)\n");
-  fmt::print("  {:<9} {:>23} {:>23} {:>23} {:>23} {:>7}\n", "design", "ALMs est/paper/ratio", "registers",
-             "memory bits (Mb)", "M20K x 20 Kb (Mb)", "DSPs");
+  fmt::print("  {:<9} {:>23} {:>23} {:>23} {:>23} {:>7}\n", "design", "ALMs est/paper/ratio",
+             "registers", "memory bits (Mb)", "M20K x 20 Kb (Mb)", "DSPs");
   for (const auto& d : estimates) {
     if (!paper.at("designs").contains(d.design)) continue;
     const auto& p = paper.at("designs").at(d.design);
     auto cell = [](double est, double ref, double scale) {
-      return fmt::format("{:.1f}/{:.1f}/{:.2f}", est / scale, ref / scale, ref > 0 ? est / ref : 0.0);
+      return fmt::format("{:.1f}/{:.1f}/{:.2f}", est / scale, ref / scale,
+                         ref > 0 ? est / ref : 0.0);
     };
-    fmt::print("  {:<9} {:>23} {:>23} {:>23} {:>23} {:>7}\n", d.design, cell(d.total.alms, p["alms"], 1e3) + "k",
-               cell(d.total.registers, p["registers"], 1e3) + "k", cell(d.total.m20k_bits, p["memory_bits"], 1e6),
+    fmt::print("  {:<9} {:>23} {:>23} {:>23} {:>23} {:>7}\n", d.design,
+               cell(d.total.alms, p["alms"], 1e3) + "k",
+               cell(d.total.registers, p["registers"], 1e3) + "k",
+               cell(d.total.m20k_bits, p["memory_bits"], 1e6),
                cell(d.total.m20k_blocks * d.device.m20k_bits_per_block, p["memory_bits"], 1e6),
                fmt::format("{:.0f}/{:.0f}", d.total.dsp_blocks, p["dsp_blocks"].get<double>()));
   }
-  fmt::print("  memory bits: as configured (words x width x replicates); M20K x 20 Kb: whole blocks.\n");
+  fmt::print(
+      "  memory bits: as configured (words x width x replicates); M20K x 20 Kb: whole blocks.\n");
   fmt::print("  ({})\n", paper.at("source").get<std::string>());
 }
 
 void run_estimate(const EstimateArgs& args) {
   std::vector<std::string> designs;
-  if (args.design == "all") designs = {"simple", "hostpipes", "combined", "channels"};
-  else designs = {args.design};
+  if (args.design == "all")
+    designs = {"simple", "hostpipes", "combined", "channels"};
+  else
+    designs = {args.design};
   std::vector<DesignEstimate> estimates;
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
@@ -166,14 +211,17 @@ void add_estimate_command(CLI::App& app) {
       "  threefold estimate --design all\n"
       "  threefold estimate --design channels -D SCAN_UNROLL=160 --json channels.json");
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))->default_str("all");
-  cmd->add_option("--cost-model", args->cost_model, "stratixv, unit, or a JSON file")->default_str("stratixv");
+      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
+      ->default_str("all");
+  cmd->add_option("--cost-model", args->cost_model, "stratixv, unit, or a JSON file")
+      ->default_str("stratixv");
   cmd->add_option("--json", args->json, "Also write the estimate as JSON");
   cmd->add_flag("--brief", args->brief, "Only the resource table");
   cmd->add_option_function<std::string>(
          "--sensor",
          [args](const std::string& size) {
-           if (std::sscanf(size.c_str(), "%dx%d", &args->spec.config.params.width, &args->spec.config.params.height) != 2)
+           if (std::sscanf(size.c_str(), "%dx%d", &args->spec.config.params.width,
+                           &args->spec.config.params.height) != 2)
              throw CLI::ValidationError("--sensor", "expected WIDTHxHEIGHT");
          },
          "Image size the kernels are built for (default 320x240, the seed's)")

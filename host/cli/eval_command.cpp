@@ -20,7 +20,8 @@ struct EvalArgs {
 };
 
 void print_histogram(const EvaluationResult& r) {
-  const uint64_t peak = r.histogram.empty() ? 0 : *std::max_element(r.histogram.begin(), r.histogram.end());
+  const uint64_t peak =
+      r.histogram.empty() ? 0 : *std::max_element(r.histogram.begin(), r.histogram.end());
   fmt::print("  disparity histogram (output events per d):\n");
   for (size_t d = 0; d < r.histogram.size(); ++d) {
     const uint64_t n = r.histogram[d];
@@ -33,16 +34,22 @@ void print_histogram(const EvaluationResult& r) {
 
 void run_eval(const EvalArgs& args) {
   const auto events = read_disparity_events(args.output);
-  const EvaluationResult r = args.truth.empty() ? evaluate(events) : evaluate(events, args.truth, args.read);
+  const EvaluationResult r =
+      args.truth.empty() ? evaluate(events) : evaluate(events, args.truth, args.read);
   const auto peaks = r.largest_peaks(args.peaks);
   if (args.json) {
-    nlohmann::json j{{"disparity_events", r.disparity_events}, {"histogram", r.histogram},
+    nlohmann::json j{{"disparity_events", r.disparity_events},
+                     {"histogram", r.histogram},
                      {"largest_peaks", peaks}};
     if (!args.truth.empty()) {
-      j.update({{"evaluated", r.evaluated}, {"without_truth", r.without_truth},
-                {"left_input_events", r.left_input_events}, {"match_rate", r.match_rate()},
-                {"mean_abs_error_px", r.mean_abs_error()}, {"one_pe", r.one_pe()},
-                {"two_pe", r.two_pe()}, {"density", r.density()},
+      j.update({{"evaluated", r.evaluated},
+                {"without_truth", r.without_truth},
+                {"left_input_events", r.left_input_events},
+                {"match_rate", r.match_rate()},
+                {"mean_abs_error_px", r.mean_abs_error()},
+                {"one_pe", r.one_pe()},
+                {"two_pe", r.two_pe()},
+                {"density", r.density()},
                 {"truth_histogram", r.truth_histogram}});
     }
     fmt::print("{}\n", j.dump(2));
@@ -57,8 +64,9 @@ void run_eval(const EvalArgs& args) {
     fmt::print("  mean abs error     {:.3f} px\n", r.mean_abs_error());
     fmt::print("  1PE                {:.2f}% (error > 1 px)\n", 100 * r.one_pe());
     fmt::print("  2PE                {:.2f}% (error > 2 px)\n", 100 * r.two_pe());
-    fmt::print("  density            {:.4f} disparity events per left input event ({} left events)\n",
-               r.density(), with_commas(r.left_input_events));
+    fmt::print(
+        "  density            {:.4f} disparity events per left input event ({} left events)\n",
+        r.density(), with_commas(r.left_input_events));
   }
   fmt::print("  largest peaks      {}\n", fmt::join(peaks, ", "));
   print_histogram(r);
@@ -81,7 +89,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("output", args->output, "Disparity events")->required()->check(CLI::ExistingFile);
   cmd->add_option("ground_truth", args->truth, "Ground truth (stereo text with a sixth column)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--peaks", args->peaks, "How many of the largest histogram peaks to list")->default_val(3);
+  cmd->add_option("--peaks", args->peaks, "How many of the largest histogram peaks to list")
+      ->default_val(3);
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run_eval(*args); });

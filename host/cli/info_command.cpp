@@ -36,11 +36,12 @@ struct FileReport {
 
 std::string sensor_line(const StreamHeader& header, const CameraStats& stats) {
   if (header.width && header.height)
-    return fmt::format("{}x{} (from the {})", *header.width, *header.height, header.geometry_source);
+    return fmt::format("{}x{} (from the {})", *header.width, *header.height,
+                       header.geometry_source);
   if (stats.events == 0) return "unknown (no header geometry, no events)";
-  return fmt::format("{}x{} (from the coordinate range: x {}..{}, y {}..{}; no geometry in the file)",
-                     stats.max_x + 1, stats.max_y + 1, stats.min_x, stats.max_x, stats.min_y,
-                     stats.max_y);
+  return fmt::format(
+      "{}x{} (from the coordinate range: x {}..{}, y {}..{}; no geometry in the file)",
+      stats.max_x + 1, stats.max_y + 1, stats.min_x, stats.max_x, stats.min_y, stats.max_y);
 }
 
 void print_camera(const CameraStats& s, const char* indent) {
@@ -89,7 +90,8 @@ void write_rate_csv(const RateTimeline& timeline, const std::filesystem::path& p
   const double scale = 1e6 / static_cast<double>(timeline.bin_us());
   for (size_t k = 0; k < timeline.counts().size(); ++k) {
     const auto& c = timeline.counts()[k];
-    const int64_t start = timeline.first_bin_start_us() + static_cast<int64_t>(k) * timeline.bin_us();
+    const int64_t start =
+        timeline.first_bin_start_us() + static_cast<int64_t>(k) * timeline.bin_us();
     if (stereo) {
       fmt::print(file, "{},{:.0f},{:.0f},{:.0f}\n", start, static_cast<double>(c[0]) * scale,
                  static_cast<double>(c[1]) * scale, static_cast<double>(c[0] + c[1]) * scale);
@@ -110,13 +112,15 @@ void print_rate_summary(const RateTimeline& timeline) {
   std::vector<uint64_t> sums;
   for (size_t k = 0; k < counts.size(); k += per_column) {
     uint64_t sum = 0;
-    for (size_t j = k; j < std::min(counts.size(), k + per_column); ++j) sum += counts[j][0] + counts[j][1];
+    for (size_t j = k; j < std::min(counts.size(), k + per_column); ++j)
+      sum += counts[j][0] + counts[j][1];
     sums.push_back(sum);
   }
   const uint64_t peak = *std::max_element(sums.begin(), sums.end());
   std::string line;
   for (uint64_t s : sums) line += bars[peak ? (s * 8 + peak - 1) / peak : 0];
-  const double bin_s = static_cast<double>(timeline.bin_us() * static_cast<int64_t>(per_column)) / 1e6;
+  const double bin_s =
+      static_cast<double>(timeline.bin_us() * static_cast<int64_t>(per_column)) / 1e6;
   fmt::print("  rate         |{}|\n", line);
   fmt::print("               one column = {:.3g} s; full height = {}\n", bin_s,
              format_rate(static_cast<double>(peak) / bin_s));
@@ -155,10 +159,12 @@ void run_info(const InfoArgs& args) {
       fmt::print("  sensor       {}\n", sensor_line(report.header, report.stats.all));
       print_camera(report.stats.all, "  ");
       if (report.held_time_events)
-        fmt::print("  note         {} events' times held at the newest time (EVT 3.0 TIME_LOW "
-                   "back-steps within {} us)\n",
-                   with_commas(report.held_time_events), args.read.evt3_backstep_tolerance_us);
-      if (report.skipped) fmt::print("  skipped      {} bad records\n", with_commas(report.skipped));
+        fmt::print(
+            "  note         {} events' times held at the newest time (EVT 3.0 TIME_LOW "
+            "back-steps within {} us)\n",
+            with_commas(report.held_time_events), args.read.evt3_backstep_tolerance_us);
+      if (report.skipped)
+        fmt::print("  skipped      {} bad records\n", with_commas(report.skipped));
       if (report.stereo) {
         for (Camera camera : {Camera::left, Camera::right}) {
           fmt::print("  {} camera\n", camera_name(camera));
@@ -169,7 +175,9 @@ void run_info(const InfoArgs& args) {
     }
     if (timeline && !args.rate_csv.empty()) {
       std::filesystem::path csv = args.rate_csv;
-      if (args.files.size() > 1) csv.replace_filename(csv.stem().string() + "_" + std::to_string(reports.size()) + csv.extension().string());
+      if (args.files.size() > 1)
+        csv.replace_filename(csv.stem().string() + "_" + std::to_string(reports.size()) +
+                             csv.extension().string());
       write_rate_csv(*timeline, csv, report.stereo);
       if (!args.json) fmt::print("  rate CSV     {}\n", csv.string());
     }
@@ -182,7 +190,9 @@ void run_info(const InfoArgs& args) {
     make_timeline();
     auto source = StereoSource::open_pair(args.left, args.right, args.read);
     FileReport report{fmt::format("{} + {}", args.left.string(), args.right.string()),
-                      source.readers()[0]->header(), {}, true};
+                      source.readers()[0]->header(),
+                      {},
+                      true};
     accumulate(source, report, timeline);
     finish(report, source.readers());
   }
@@ -217,8 +227,10 @@ void add_info_command(CLI::App& app) {
       "  threefold info --rate 1ms --rate-csv rate.csv --left l.dat --right r.dat");
   cmd->add_option("files", args->files, "Event files (DAT, EVT 2.0/3.0 RAW, text, CSV)")
       ->check(CLI::ExistingPath);
-  cmd->add_option("--left", args->left, "Left camera file of a stereo pair")->check(CLI::ExistingFile);
-  cmd->add_option("--right", args->right, "Right camera file of a stereo pair")->check(CLI::ExistingFile);
+  cmd->add_option("--left", args->left, "Left camera file of a stereo pair")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--right", args->right, "Right camera file of a stereo pair")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option_function<std::string>(
          "--rate",
@@ -228,7 +240,10 @@ void add_info_command(CLI::App& app) {
            if (std::sscanf(text.c_str(), "%lf%7s", &value, unit) < 1 || value <= 0)
              throw CLI::ValidationError("--rate", "expected a bin width such as 1ms, 500us, 0.01s");
            const std::string u = unit;
-           const double scale = u == "s" ? 1e6 : u == "ms" ? 1e3 : (u == "us" || u.empty()) ? 1.0 : -1;
+           const double scale = u == "s"                   ? 1e6
+                                : u == "ms"                ? 1e3
+                                : (u == "us" || u.empty()) ? 1.0
+                                                           : -1;
            if (scale < 0) throw CLI::ValidationError("--rate", "unit must be s, ms or us");
            args->rate_bin_us = std::max<int64_t>(1, static_cast<int64_t>(value * scale));
          },

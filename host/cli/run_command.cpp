@@ -69,13 +69,16 @@ void add_run_command(CLI::App& app) {
       "  threefold run --design channels --target pocl scene/left.dat scene/right.dat\n"
       "  threefold run --design simple --unroll 40 --left-camera 1 --sensor 128x128 nstlogo.txt");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
-      ->required()->expected(1, 2)->check(CLI::ExistingFile);
+      ->required()
+      ->expected(1, 2)
+      ->check(CLI::ExistingFile);
   args->spec.design = "software";
   cmd->add_option("--design", args->spec.design, "Design to run")
       ->check(CLI::IsMember({"software", "simple", "hostpipes", "combined", "channels"}))
       ->default_str("software");
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
-      ->check(CLI::IsMember({"golden", "pocl"}))->default_str("golden");
+      ->check(CLI::IsMember({"golden", "pocl"}))
+      ->default_str("golden");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);

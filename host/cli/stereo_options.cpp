@@ -5,8 +5,9 @@
 namespace threefold::cli {
 
 void add_stereo_options(CLI::App& command, StereoParams& params) {
-  command.add_option("--deadline-us", params.deadline_us,
-                     "A pixel expires when its newest event is older than t - deadline")
+  command
+      .add_option("--deadline-us", params.deadline_us,
+                  "A pixel expires when its newest event is older than t - deadline")
       ->default_val(params.deadline_us)
       ->check(CLI::PositiveNumber);
   command.add_option("--block-radius", params.block_radius, "SAD window radius B (window 2B+1)")
@@ -31,22 +32,25 @@ void add_kernel_options(CLI::App& command, RunSpec& spec) {
           },
           "Kernel compile-time parameter NAME=VALUE (as for aoc); overrides the options below")
       ->type_name("NAME=VALUE");
-  command.add_option("--unroll", spec.config.scan_unroll,
-                     "Unroll factor of the deadline scan's x loop (default: the full width)")
+  command
+      .add_option("--unroll", spec.config.scan_unroll,
+                  "Unroll factor of the deadline scan's x loop (default: the full width)")
       ->check(CLI::NonNegativeNumber);
   command.add_option("--ca2p-depth", spec.config.ca2p_depth, "Declared depth of the ca2p channel")
       ->default_val(spec.config.ca2p_depth)
       ->check(CLI::PositiveNumber);
-  command.add_option("--packet-events", spec.config.packet_events,
-                     "Events per packet the host sends per kernel invocation")
+  command
+      .add_option("--packet-events", spec.config.packet_events,
+                  "Events per packet the host sends per kernel invocation")
       ->default_val(spec.config.packet_events)
       ->check(CLI::Range(1, 1 << 24));
   const std::map<std::string, PoclMode> modes{{"auto", PoclMode::automatic},
                                               {"concurrent", PoclMode::concurrent},
                                               {"sequential", PoclMode::sequential}};
-  command.add_option("--pocl-mode", spec.pocl_mode,
-                     "PoCL: run channel-connected kernels concurrently (needs one worker thread "
-                     "each), sequentially (rings sized for a whole invocation), or auto")
+  command
+      .add_option("--pocl-mode", spec.pocl_mode,
+                  "PoCL: run channel-connected kernels concurrently (needs one worker thread "
+                  "each), sequentially (rings sized for a whole invocation), or auto")
       ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case))
       ->default_str("auto");
 }
@@ -55,8 +59,10 @@ void adopt_sensor_size(const StereoRecording& recording, StereoParams& params) {
   params.width = recording.width;
   params.height = recording.height;
   if (recording.size_source == "coordinate range")
-    fmt::print(stderr, "note: sensor size {}x{} from the coordinate range (no geometry in the input; "
-                       "pass --sensor WxH)\n", params.width, params.height);
+    fmt::print(stderr,
+               "note: sensor size {}x{} from the coordinate range (no geometry in the input; "
+               "pass --sensor WxH)\n",
+               params.width, params.height);
 }
 
 }  // namespace threefold::cli

@@ -1,5 +1,6 @@
 #pragma once
-// The algorithm's parameters as command-line options (defaults from kernels/stereo/stereo_config.h).
+// The algorithm's parameters as command-line options (defaults from
+// kernels/stereo/stereo_config.h).
 #include <CLI/CLI.hpp>
 
 #include "designs/design_runner.hpp"

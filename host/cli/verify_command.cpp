@@ -2,8 +2,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
 
@@ -26,7 +26,8 @@ struct VerifyArgs {
 };
 
 std::string show(const PixelEvent& e) {
-  return fmt::format("(t {} x {} y {} value {} {})", e.t_us, e.x, e.y, e.value, camera_name(e.camera));
+  return fmt::format("(t {} x {} y {} value {} {})", e.t_us, e.x, e.y, e.value,
+                     camera_name(e.camera));
 }
 std::string show(const DisparityEvent& e) {
   return fmt::format("(t {} x {} y {} d {} sad {})", e.t_us, e.x, e.y, e.disparity, e.sad);
@@ -34,8 +35,9 @@ std::string show(const DisparityEvent& e) {
 
 // "" when identical, else where the first difference is.
 template <typename T>
-std::string first_difference(const std::vector<T>& a, const std::vector<T>& b, std::string_view what,
-                             std::string_view name_a, std::string_view name_b) {
+std::string first_difference(const std::vector<T>& a, const std::vector<T>& b,
+                             std::string_view what, std::string_view name_a,
+                             std::string_view name_b) {
   const size_t n = std::min(a.size(), b.size());
   for (size_t i = 0; i < n; ++i)
     if (!(a[i] == b[i]))
@@ -49,7 +51,9 @@ std::string first_difference(const std::vector<T>& a, const std::vector<T>& b, s
 // The same events regardless of order: what a design whose host reorders the cameras' events
 // must still produce (aggregation is per camera, so only the interleaving may change).
 bool same_multiset(std::vector<PixelEvent> a, std::vector<PixelEvent> b) {
-  auto key = [](const PixelEvent& e) { return std::tuple(e.t_us, int(e.camera), e.y, e.x, e.value); };
+  auto key = [](const PixelEvent& e) {
+    return std::tuple(e.t_us, int(e.camera), e.y, e.x, e.value);
+  };
   auto less = [&](const PixelEvent& l, const PixelEvent& r) { return key(l) < key(r); };
   std::sort(a.begin(), a.end(), less);
   std::sort(b.begin(), b.end(), less);
@@ -74,7 +78,8 @@ void run_verify(VerifyArgs& args) {
   std::vector<Target> targets;
   for (const auto& t : args.targets) {
     const auto target = parse_target(t);
-    if (!target) throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl)");
+    if (!target)
+      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl)");
     targets.push_back(*target);
   }
 
@@ -82,7 +87,8 @@ void run_verify(VerifyArgs& args) {
   reference_spec.design = "software";
   const DesignRun reference = run_design(reference_spec, recording.events).run;
   std::optional<EvaluationResult> reference_quality;
-  if (!args.truth.empty()) reference_quality = evaluate(reference.disparities, args.truth, args.read);
+  if (!args.truth.empty())
+    reference_quality = evaluate(reference.disparities, args.truth, args.read);
 
   std::vector<Row> rows;
   bool all_identical = true;
@@ -95,11 +101,13 @@ void run_verify(VerifyArgs& args) {
       spec.target = target;
       fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
       RunOutcome outcome = run_design(spec, recording.events);
-      Row row{design, std::string(target_name(target)), outcome.execution_mode, std::move(outcome.run), ""};
+      Row row{design, std::string(target_name(target)), outcome.execution_mode,
+              std::move(outcome.run), ""};
       if (rows.size() > first) {
         const Row& base = rows[first];
-        row.difference = first_difference(base.run.device_events, row.run.device_events,
-                                           base.run.device_stage + " event", base.target, row.target);
+        row.difference =
+            first_difference(base.run.device_events, row.run.device_events,
+                             base.run.device_stage + " event", base.target, row.target);
         if (row.difference.empty())
           row.difference = first_difference(base.run.disparities, row.run.disparities,
                                             "disparity event", base.target, row.target);
@@ -112,8 +120,8 @@ void run_verify(VerifyArgs& args) {
 
   const auto& p = args.spec.config.params;
   fmt::print("threefold verify: {} input events ({}x{}, deadline {} us, B = {}, D = {})\n",
-             with_commas(recording.events.size()), p.width, p.height, p.deadline_us,
-             p.block_radius, p.disparities);
+             with_commas(recording.events.size()), p.width, p.height, p.deadline_us, p.block_radius,
+             p.disparities);
   fmt::print("{:<10} {:<7} {:>11} {:>12} {:>11} {:>10}  {}\n", "design", "target", "events in",
              "device out", "disparity", "identical", "vs software reference");
   for (const Row& row : rows) {
@@ -129,10 +137,11 @@ void run_verify(VerifyArgs& args) {
       all_identical = false;
     } else if (reference_quality) {
       const auto q = evaluate(row.run.disparities, args.truth, args.read);
-      versus = fmt::format("differs{}: match rate {:.2f}% vs {:.2f}% ({:+.2f} points)",
-                           row.run.canonical_order ? " (BUG: canonical order)" : " (non-canonical order)",
-                           100 * q.match_rate(), 100 * reference_quality->match_rate(),
-                           100 * (q.match_rate() - reference_quality->match_rate()));
+      versus = fmt::format(
+          "differs{}: match rate {:.2f}% vs {:.2f}% ({:+.2f} points)",
+          row.run.canonical_order ? " (BUG: canonical order)" : " (non-canonical order)",
+          100 * q.match_rate(), 100 * reference_quality->match_rate(),
+          100 * (q.match_rate() - reference_quality->match_rate()));
     } else {
       versus = row.run.canonical_order
                    ? "DIFFERS (BUG: canonical order)"
@@ -145,7 +154,9 @@ void run_verify(VerifyArgs& args) {
                            row.run.device_stage == "levels" ? "lvl" : "agg"),
                with_commas(row.run.counts.disparity_events), identical, versus);
     if (!row.difference.empty()) fmt::print("    first difference: {}\n", row.difference);
-    json.push_back({{"design", row.design}, {"target", row.target}, {"mode", row.mode},
+    json.push_back({{"design", row.design},
+                    {"target", row.target},
+                    {"mode", row.mode},
                     {"input_events", row.run.counts.input_events},
                     {"device_stage", row.run.device_stage},
                     {"device_events", row.run.counts.aggregated_events},
@@ -178,13 +189,18 @@ void add_verify_command(CLI::App& app) {
       "that differs from the reference).\n"
       "Examples:\n"
       "  threefold verify --design all --targets golden,pocl scene/left.dat scene/right.dat\n"
-      "  threefold verify --design channels --truth scene/truth.txt scene/left.dat scene/right.dat");
+      "  threefold verify --design channels --truth scene/truth.txt scene/left.dat "
+      "scene/right.dat");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
-      ->required()->expected(1, 2)->check(CLI::ExistingFile);
+      ->required()
+      ->expected(1, 2)
+      ->check(CLI::ExistingFile);
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))->default_str("all");
+      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
+      ->default_str("all");
   cmd->add_option("--targets", args->targets, "Builds to compare, the first is the base")
-      ->delimiter(',')->default_str("golden,pocl");
+      ->delimiter(',')
+      ->default_str("golden,pocl");
   cmd->add_option("--truth", args->truth,
                   "Ground truth (t x y p camera d): compares match rates where a design differs "
                   "from the reference")

@@ -8,10 +8,14 @@ namespace threefold {
 
 std::string_view design_name(Design design) {
   switch (design) {
-    case Design::simple: return "simple";
-    case Design::hostpipes: return "hostpipes";
-    case Design::combined: return "combined";
-    case Design::channels: return "channels";
+    case Design::simple:
+      return "simple";
+    case Design::hostpipes:
+      return "hostpipes";
+    case Design::combined:
+      return "combined";
+    case Design::channels:
+      return "channels";
   }
   return "unknown";
 }
@@ -39,7 +43,8 @@ namespace {
 }
 }  // namespace
 
-void DesignKernels::simple_aggregate(std::span<const int32_t>, int, bool, bool, std::span<int32_t>) {
+void DesignKernels::simple_aggregate(std::span<const int32_t>, int, bool, bool,
+                                     std::span<int32_t>) {
   not_this_design("simple_aggregate");
 }
 void DesignKernels::combined_aggregate(std::span<const int32_t>, bool, bool, std::span<int32_t>) {

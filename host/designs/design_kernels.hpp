@@ -29,7 +29,7 @@ struct KernelConfig {
   StereoParams params;
   int scan_unroll = 0;  // 0: the full width (the paper's choice)
   int ca2p_depth = CA2P_DEPTH;
-  size_t packet_events = default_packet_events;  // the host's packet size (sizes some buffers)
+  size_t packet_events = default_packet_events;      // the host's packet size (sizes some buffers)
   std::map<std::string, std::string> extra_defines;  // -D NAME=VALUE from the command line
   std::map<std::string, std::string> defines() const;
 };

@@ -24,7 +24,8 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
     pipeline.record_aggregated(&outcome.run.device_events);
     pipeline.push(events, outcome.run.disparities);
     pipeline.finish(outcome.run.disparities);
-    outcome.run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcome.run.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     outcome.run.counts = pipeline.counts();
     outcome.run.device_stage = "aggregated";
     outcome.run.canonical_order = true;

@@ -11,9 +11,9 @@ namespace {
 void check_times_fit(std::span<const Event> events) {
   for (size_t i = 0; i < events.size(); ++i) {
     if (events[i].t_us < 0 || events[i].t_us >= EMPTY_TIME)
-      throw std::runtime_error(fmt::format(
-          "event {}: timestamp {} us does not fit the kernels' 32-bit times (0 .. {})", i,
-          events[i].t_us, EMPTY_TIME - 1));
+      throw std::runtime_error(
+          fmt::format("event {}: timestamp {} us does not fit the kernels' 32-bit times (0 .. {})",
+                      i, events[i].t_us, EMPTY_TIME - 1));
   }
 }
 
@@ -80,7 +80,8 @@ DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const
           input.clear();
           for (const Event& e : packet) {
             if (e.camera != camera) continue;
-            input.insert(input.end(), {int32_t(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
+            input.insert(input.end(),
+                         {int32_t(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
           }
           output.assign(output_ints(input.size() / EVENT_STRIDE, params), 0);
           // Only the very first invocation initialises: it resets both cameras' memories.

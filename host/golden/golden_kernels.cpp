@@ -19,8 +19,8 @@ class GoldenKernels final : public DesignKernels {
                         std::span<int32_t> out) override {
     static constexpr auto name = "tf_simple_aggregate";
     library_->function<void(const int*, int, int, int*, int, int, int)>(name)(
-        events.data(), int(events.size() / EVENT_STRIDE), deadline_us_, out.data(), scr,
-        initialize, flush);
+        events.data(), int(events.size() / EVENT_STRIDE), deadline_us_, out.data(), scr, initialize,
+        flush);
   }
 
   void combined_aggregate(std::span<const int32_t> events, bool initialize, bool flush,

@@ -40,7 +40,8 @@ std::filesystem::path threefold_source_dir() {
 
 uint64_t kernel_sources_hash(uint64_t seed) {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(threefold_source_dir() / "kernels"))
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(threefold_source_dir() / "kernels"))
     if (entry.is_regular_file()) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   uint64_t hash = seed;
@@ -50,8 +51,10 @@ uint64_t kernel_sources_hash(uint64_t seed) {
 
 std::filesystem::path threefold_cache_dir() {
   if (const char* dir = std::getenv("THREEFOLD_CACHE_DIR")) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "threefold";
-  if (const char* home = std::getenv("HOME")) return std::filesystem::path(home) / ".cache" / "threefold";
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"))
+    return std::filesystem::path(xdg) / "threefold";
+  if (const char* home = std::getenv("HOME"))
+    return std::filesystem::path(home) / ".cache" / "threefold";
   return std::filesystem::temp_directory_path() / "threefold-cache";
 }
 
@@ -85,13 +88,15 @@ std::shared_ptr<GoldenLibrary> GoldenLibrary::load(const std::string& design,
     if (std::system(command.c_str()) != 0) {
       const std::string messages = read_text(log);
       std::filesystem::remove(log);
-      throw std::runtime_error(fmt::format("golden build of {} failed:\n{}\n{}", design, command, messages));
+      throw std::runtime_error(
+          fmt::format("golden build of {} failed:\n{}\n{}", design, command, messages));
     }
     std::filesystem::remove(log);
     std::filesystem::rename(temporary, library);
   }
   void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw std::runtime_error(fmt::format("{}: cannot load: {}", library.string(), dlerror()));
+  if (!handle)
+    throw std::runtime_error(fmt::format("{}: cannot load: {}", library.string(), dlerror()));
   std::shared_ptr<GoldenLibrary> result(new GoldenLibrary(library, handle, cached));
   loaded[key] = result;
   return result;
@@ -103,8 +108,7 @@ GoldenLibrary::~GoldenLibrary() {
 
 void* GoldenLibrary::symbol(const char* name) const {
   void* address = dlsym(handle_, name);
-  if (!address)
-    throw std::runtime_error(fmt::format("{}: no symbol {}", path_.string(), name));
+  if (!address) throw std::runtime_error(fmt::format("{}: no symbol {}", path_.string(), name));
   return address;
 }
 

@@ -24,7 +24,8 @@ class GoldenLibrary {
  public:
   // Compiles (or finds in the cache) host/golden/entries/<design>_entry.cpp. Throws with the
   // compiler's messages on failure.
-  static std::shared_ptr<GoldenLibrary> load(const std::string& design, const KernelDefines& defines);
+  static std::shared_ptr<GoldenLibrary> load(const std::string& design,
+                                             const KernelDefines& defines);
   ~GoldenLibrary();
 
   template <typename Fn>

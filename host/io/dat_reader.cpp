@@ -148,8 +148,9 @@ class DatReader final : public EventReader {
                    uint64_t offset) {
     const auto where = FileLocation::byte(offset);
     if (x >= limit_x_ || y >= limit_y_) {
-      bad_record(where, BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
+      bad_record(
+          where, BadRecordKind::outside_sensor,
+          fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
       return false;
     }
     if (p > 1) {

@@ -87,8 +87,8 @@ class DatWriter final : public FileWriter {
         fail(fmt::format("timestamp {} us does not fit DAT's 32 bits", e.t_us));
       const uint32_t p = e.polarity > 0 ? 1u : 0u;
       const uint32_t t = static_cast<uint32_t>(e.t_us);
-      const uint32_t data = legacy_ ? (e.x | uint32_t{e.y} << 9 | p << 17)
-                                    : (e.x | uint32_t{e.y} << 14 | p << 28);
+      const uint32_t data =
+          legacy_ ? (e.x | uint32_t{e.y} << 9 | p << 17) : (e.x | uint32_t{e.y} << 14 | p << 28);
       append(&t, 4);
       append(&data, 4);
     }
@@ -122,7 +122,8 @@ class TextWriter final : public FileWriter {
         if (options_.camera_column)
           fmt::format_to(std::back_inserter(line), " {}", static_cast<int>(e.camera));
         if (options_.ground_truth_column)
-          fmt::format_to(std::back_inserter(line), " {}", i < ground_truth.size() ? ground_truth[i] : 0.0f);
+          fmt::format_to(std::back_inserter(line), " {}",
+                         i < ground_truth.size() ? ground_truth[i] : 0.0f);
         line.push_back('\n');
       }
       append(line.data(), line.size());
@@ -139,12 +140,17 @@ class TextWriter final : public FileWriter {
 std::unique_ptr<EventWriter> open_writer(const std::filesystem::path& path, StreamFormat format,
                                          const WriteOptions& options) {
   switch (format) {
-    case StreamFormat::dat_cd: return std::make_unique<DatWriter>(path, false, options);
-    case StreamFormat::dat_legacy: return std::make_unique<DatWriter>(path, true, options);
-    case StreamFormat::text: return std::make_unique<TextWriter>(path, false, options);
-    case StreamFormat::csv: return std::make_unique<TextWriter>(path, true, options);
+    case StreamFormat::dat_cd:
+      return std::make_unique<DatWriter>(path, false, options);
+    case StreamFormat::dat_legacy:
+      return std::make_unique<DatWriter>(path, true, options);
+    case StreamFormat::text:
+      return std::make_unique<TextWriter>(path, false, options);
+    case StreamFormat::csv:
+      return std::make_unique<TextWriter>(path, true, options);
     case StreamFormat::evt2:
-    case StreamFormat::evt3: break;
+    case StreamFormat::evt3:
+      break;
   }
   throw std::runtime_error(fmt::format("{}: writing {} is not supported (write dat, text or csv)",
                                        path.string(), stream_format_name(format)));

@@ -10,7 +10,7 @@
 namespace threefold {
 
 struct WriteOptions {
-  int width = 0;   // sensor size written into DAT headers (0: unknown, omitted)
+  int width = 0;  // sensor size written into DAT headers (0: unknown, omitted)
   int height = 0;
   bool camera_column = false;        // text: write the camera id (0 left, 1 right)
   bool ground_truth_column = false;  // text: write a sixth column (needs camera_column)

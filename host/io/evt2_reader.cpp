@@ -90,8 +90,9 @@ class Evt2Reader final : public EventReader {
   void reject(uint32_t x, uint32_t y, int64_t t, uint64_t offset) {
     const auto where = FileLocation::byte(offset);
     if (x >= limit_x_ || y >= limit_y_) {
-      bad_record(where, BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
+      bad_record(
+          where, BadRecordKind::outside_sensor,
+          fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y, limit_x_, limit_y_));
     } else {
       bad_record(where, BadRecordKind::time_backwards,
                  fmt::format("timestamp {} us after {} us", t, last_t_));

@@ -51,20 +51,36 @@ class Evt3Reader final : public EventReader {
         uint16_t w;
         std::memcpy(&w, bytes.data() + i * word_bytes, word_bytes);
         switch (w >> 12) {
-          case addr_y: y_ = w & 0x7FF; break;
-          case addr_x: emit(w & 0x7FFu, (w >> 11) & 1, base_offset + i * word_bytes); break;
+          case addr_y:
+            y_ = w & 0x7FF;
+            break;
+          case addr_x:
+            emit(w & 0x7FFu, (w >> 11) & 1, base_offset + i * word_bytes);
+            break;
           case vect_base_x:
             base_x_ = w & 0x7FF;
             vector_polarity_ = (w >> 11) & 1;
             break;
-          case vect_12: emit_vector(w & 0xFFF, 12, base_offset + i * word_bytes); break;
-          case vect_8: emit_vector(w & 0xFF, 8, base_offset + i * word_bytes); break;
-          case time_low: set_time_low(w & 0xFFF); break;
-          case time_high: set_time_high(w & 0xFFF, base_offset + i * word_bytes); break;
-          case ext_trigger: ++trigger_words_; break;
+          case vect_12:
+            emit_vector(w & 0xFFF, 12, base_offset + i * word_bytes);
+            break;
+          case vect_8:
+            emit_vector(w & 0xFF, 8, base_offset + i * word_bytes);
+            break;
+          case time_low:
+            set_time_low(w & 0xFFF);
+            break;
+          case time_high:
+            set_time_high(w & 0xFFF, base_offset + i * word_bytes);
+            break;
+          case ext_trigger:
+            ++trigger_words_;
+            break;
           case continued_4:
           case others:
-          case continued_12: ++other_words_; break;
+          case continued_12:
+            ++other_words_;
+            break;
           default:
             bad_record(FileLocation::byte(base_offset + i * word_bytes),
                        BadRecordKind::unknown_event_type,
@@ -101,7 +117,8 @@ class Evt3Reader final : public EventReader {
   // The event time, with TIME_LOW back-steps within tolerance held at the newest time seen.
   bool event_time(uint64_t offset, int64_t& t) {
     t = time_;
-    if (t >= last_t_) [[likely]] return true;
+    if (t >= last_t_) [[likely]]
+      return true;
     if (last_t_ - t <= options_.evt3_backstep_tolerance_us) {
       ++held_time_events_;
       t = last_t_;
@@ -115,8 +132,9 @@ class Evt3Reader final : public EventReader {
   void emit(uint32_t x, uint32_t polarity, uint64_t offset) {
     int64_t t;
     if (x >= limit_x_ || y_ >= limit_y_) [[unlikely]] {
-      bad_record(FileLocation::byte(offset), BadRecordKind::outside_sensor,
-                 fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y_, limit_x_, limit_y_));
+      bad_record(
+          FileLocation::byte(offset), BadRecordKind::outside_sensor,
+          fmt::format("event at ({}, {}) outside the {}x{} sensor", x, y_, limit_x_, limit_y_));
       return;
     }
     if (!event_time(offset, t)) return;

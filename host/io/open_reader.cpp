@@ -44,13 +44,16 @@ std::unique_ptr<EventReader> make(StreamFormat format, ByteSource source,
     case StreamFormat::dat_cd:
     case StreamFormat::dat_legacy:
       if (options.dat_layout == DatLayoutChoice::automatic && forced_layout_matters(format))
-        options.dat_layout =
-            format == StreamFormat::dat_legacy ? DatLayoutChoice::legacy : DatLayoutChoice::automatic;
+        options.dat_layout = format == StreamFormat::dat_legacy ? DatLayoutChoice::legacy
+                                                                : DatLayoutChoice::automatic;
       return make_dat_reader(std::move(source), header, options);
-    case StreamFormat::evt2: return make_evt2_reader(std::move(source), header, options);
-    case StreamFormat::evt3: return make_evt3_reader(std::move(source), header, options);
+    case StreamFormat::evt2:
+      return make_evt2_reader(std::move(source), header, options);
+    case StreamFormat::evt3:
+      return make_evt3_reader(std::move(source), header, options);
     case StreamFormat::text:
-    case StreamFormat::csv: return make_text_reader(std::move(source), header, format, options);
+    case StreamFormat::csv:
+      return make_text_reader(std::move(source), header, format, options);
   }
   return nullptr;
 }
@@ -70,7 +73,8 @@ std::unique_ptr<EventReader> open_reader(ByteSource source, const ReadOptions& o
                       "empty file");
   }
   if (const auto magic = source.peek(12);
-      std::string_view(reinterpret_cast<const char*>(magic.data()), magic.size()) == "#!AER-DAT4.0") {
+      std::string_view(reinterpret_cast<const char*>(magic.data()), magic.size()) ==
+      "#!AER-DAT4.0") {
     throw StreamError(source.path(), FileLocation::byte(0), BadRecordKind::bad_header,
                       "AEDAT 4 files are not supported yet (convert them to DAT or text first)");
   }

@@ -79,8 +79,8 @@ PercentHeader read_percent_header(ByteSource& source) {
       break;
     }
     const size_t length = static_cast<size_t>(newline - bytes.begin());
-    std::string line = trim(std::string_view(reinterpret_cast<const char*>(bytes.data()) + 1,
-                                             length - 1));
+    std::string line =
+        trim(std::string_view(reinterpret_cast<const char*>(bytes.data()) + 1, length - 1));
     source.consume(length + 1);
     header.size_bytes += length + 1;
     if (lower(line) == "end") break;  // newer RAW files close the header with "% end"

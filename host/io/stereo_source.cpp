@@ -84,8 +84,8 @@ bool StereoSource::read(EventChunk& chunk, size_t max_events) {
     Pending& right = pending_[1];
     if (left.empty() && right.empty()) break;
     Pending* next = &left;
-    if (left.empty() || (!right.empty() && canonical_before(right.events[right.head],
-                                                            left.events[left.head]))) {
+    if (left.empty() ||
+        (!right.empty() && canonical_before(right.events[right.head], left.events[left.head]))) {
       next = &right;
     }
     chunk.events.push_back(next->events[next->head]);

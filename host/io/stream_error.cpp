@@ -6,22 +6,32 @@ namespace threefold {
 
 std::string_view bad_record_kind_name(BadRecordKind kind) {
   switch (kind) {
-    case BadRecordKind::truncated_record: return "truncated record";
-    case BadRecordKind::bad_header: return "bad header";
-    case BadRecordKind::unknown_event_type: return "unknown event type";
-    case BadRecordKind::outside_sensor: return "coordinates outside the sensor";
-    case BadRecordKind::time_backwards: return "timestamp going backwards";
-    case BadRecordKind::wrong_column_count: return "wrong number of columns";
-    case BadRecordKind::bad_value: return "bad value";
+    case BadRecordKind::truncated_record:
+      return "truncated record";
+    case BadRecordKind::bad_header:
+      return "bad header";
+    case BadRecordKind::unknown_event_type:
+      return "unknown event type";
+    case BadRecordKind::outside_sensor:
+      return "coordinates outside the sensor";
+    case BadRecordKind::time_backwards:
+      return "timestamp going backwards";
+    case BadRecordKind::wrong_column_count:
+      return "wrong number of columns";
+    case BadRecordKind::bad_value:
+      return "bad value";
   }
   return "unknown";
 }
 
 std::string format_location(const std::filesystem::path& path, FileLocation where) {
   switch (where.unit) {
-    case FileLocation::Unit::byte: return fmt::format("{}: byte {}", path.string(), where.value);
-    case FileLocation::Unit::line: return fmt::format("{}: line {}", path.string(), where.value);
-    case FileLocation::Unit::none: break;
+    case FileLocation::Unit::byte:
+      return fmt::format("{}: byte {}", path.string(), where.value);
+    case FileLocation::Unit::line:
+      return fmt::format("{}: line {}", path.string(), where.value);
+    case FileLocation::Unit::none:
+      break;
   }
   return path.string();
 }

@@ -14,7 +14,7 @@ std::optional<StreamFormat> parse_stream_format(std::string_view name);
 // What a reader learned about the stream before (and while) reading it.
 struct StreamHeader {
   StreamFormat format = StreamFormat::text;
-  std::optional<int> width;   // from the header or the user, if known
+  std::optional<int> width;  // from the header or the user, if known
   std::optional<int> height;
   std::string geometry_source;  // "header", "option", or empty when unknown
   bool has_camera_column = false;

@@ -45,7 +45,8 @@ class RateTimeline {
   void add(std::span<const Event> events);
   int64_t bin_us() const { return bin_us_; }
   int64_t first_bin_start_us() const { return first_bin_ * bin_us_; }
-  // counts[k] holds the events of [first_bin_start + k*bin, first_bin_start + (k+1)*bin), per camera.
+  // counts[k] holds the events of [first_bin_start + k*bin, first_bin_start + (k+1)*bin), per
+  // camera.
   const std::vector<std::array<uint64_t, 2>>& counts() const { return counts_; }
 
  private:

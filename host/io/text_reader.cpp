@@ -64,10 +64,14 @@ bool parse_number(std::string_view field, T& value) {
 
 double unit_to_us(TimeUnit unit) {
   switch (unit) {
-    case TimeUnit::seconds: return 1e6;
-    case TimeUnit::milliseconds: return 1e3;
-    case TimeUnit::microseconds: return 1.0;
-    case TimeUnit::nanoseconds: return 1e-3;
+    case TimeUnit::seconds:
+      return 1e6;
+    case TimeUnit::milliseconds:
+      return 1e3;
+    case TimeUnit::microseconds:
+      return 1.0;
+    case TimeUnit::nanoseconds:
+      return 1e-3;
   }
   return 1.0;
 }
@@ -118,7 +122,8 @@ class TextReader final : public EventReader {
     }
     if (options_.polarity == PolarityEncoding::automatic) {
       minus_plus_ = saw_minus_one;
-      header_.detail = fmt::format("polarity {} (from the first lines)", minus_plus_ ? "-1/+1" : "0/1");
+      header_.detail =
+          fmt::format("polarity {} (from the first lines)", minus_plus_ ? "-1/+1" : "0/1");
     } else {
       minus_plus_ = options_.polarity == PolarityEncoding::minus_plus;
     }
@@ -142,9 +147,9 @@ class TextReader final : public EventReader {
         text = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         end = text.find('\n');
         if (end == std::string_view::npos && text.size() > max_line_bytes) {
-          throw StreamError(path(), FileLocation::line(line_number_ + 1), BadRecordKind::bad_value,
-                            fmt::format("line longer than {} bytes: not a text event file",
-                                        max_line_bytes));
+          throw StreamError(
+              path(), FileLocation::line(line_number_ + 1), BadRecordKind::bad_value,
+              fmt::format("line longer than {} bytes: not a text event file", max_line_bytes));
         }
         if (end == std::string_view::npos) end = text.size();  // last line without newline
       }
@@ -167,9 +172,10 @@ class TextReader final : public EventReader {
     const size_t expected = columns_ == 0 ? count : columns_;
     const bool count_ok = csv_ ? count == 4 : (count >= 4 && count <= 6);
     if (!count_ok || count != expected) {
-      bad_record(where, BadRecordKind::wrong_column_count,
-                 fmt::format("{} columns, expected {}", count,
-                             csv_ ? "4 (x,y,p,t)" : fmt::format("{} (t x y p [camera [gt]])", expected)));
+      bad_record(
+          where, BadRecordKind::wrong_column_count,
+          fmt::format("{} columns, expected {}", count,
+                      csv_ ? "4 (x,y,p,t)" : fmt::format("{} (t x y p [camera [gt]])", expected)));
       return;
     }
     const std::string_view t_field = csv_ ? f[3] : f[0];
@@ -179,7 +185,8 @@ class TextReader final : public EventReader {
 
     int64_t t = 0;
     if (!parse_time(t_field, t)) {
-      bad_record(where, BadRecordKind::bad_value, fmt::format("timestamp '{}' is not a number", t_field));
+      bad_record(where, BadRecordKind::bad_value,
+                 fmt::format("timestamp '{}' is not a number", t_field));
       return;
     }
     int64_t x = 0, y = 0, p = 0;
@@ -206,36 +213,39 @@ class TextReader final : public EventReader {
     }
     int8_t polarity;
     if (!decode_polarity(p, polarity)) {
-      bad_record(where, BadRecordKind::bad_value,
-                 fmt::format("polarity {} (the file uses {} encoding)", p,
-                             minus_plus_ ? "-1/+1" : "0/1"));
+      bad_record(
+          where, BadRecordKind::bad_value,
+          fmt::format("polarity {} (the file uses {} encoding)", p, minus_plus_ ? "-1/+1" : "0/1"));
       return;
     }
     Camera camera = Camera::left;
     if (count >= 5) {
       int64_t id = 0;
       if (!parse_number(f[4], id) || !camera_of(id, camera)) {
-        bad_record(where, BadRecordKind::bad_value,
-                   fmt::format("camera id '{}' (left is {}, right is {})", f[4],
-                               options_.left_camera_id,
-                               right_id_ ? std::to_string(*right_id_) : "the other one"));
+        bad_record(
+            where, BadRecordKind::bad_value,
+            fmt::format("camera id '{}' (left is {}, right is {})", f[4], options_.left_camera_id,
+                        right_id_ ? std::to_string(*right_id_) : "the other one"));
         return;
       }
     }
     float ground_truth = 0;
     if (count == 6 && !parse_number(f[5], ground_truth)) {
-      bad_record(where, BadRecordKind::bad_value, fmt::format("ground truth '{}' is not a number", f[5]));
+      bad_record(where, BadRecordKind::bad_value,
+                 fmt::format("ground truth '{}' is not a number", f[5]));
       return;
     }
     int64_t& last = last_t_[static_cast<size_t>(camera)];
     if (t < last) {
-      bad_record(where, BadRecordKind::time_backwards,
-                 fmt::format("timestamp {} us after {} us{}", t, last,
-                             count >= 5 ? fmt::format(" on the {} camera", camera_name(camera)) : ""));
+      bad_record(
+          where, BadRecordKind::time_backwards,
+          fmt::format("timestamp {} us after {} us{}", t, last,
+                      count >= 5 ? fmt::format(" on the {} camera", camera_name(camera)) : ""));
       return;
     }
     last = t;
-    chunk.events.push_back(Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), polarity, camera});
+    chunk.events.push_back(
+        Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), polarity, camera});
     if (count == 6) chunk.ground_truth.push_back(ground_truth);
   }
 

@@ -32,7 +32,8 @@ OpenClDevice::OpenClDevice() {
   }
   if (!device_) throw OpenClError("clGetDeviceIDs", CL_DEVICE_NOT_FOUND);
   char name[256] = {};
-  cl_check(clGetDeviceInfo(device_, CL_DEVICE_NAME, sizeof name - 1, name, nullptr), "clGetDeviceInfo");
+  cl_check(clGetDeviceInfo(device_, CL_DEVICE_NAME, sizeof name - 1, name, nullptr),
+           "clGetDeviceInfo");
   name_ = name;
   cl_uint units = 1;
   cl_check(clGetDeviceInfo(device_, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof units, &units, nullptr),

@@ -25,7 +25,8 @@ std::string program_source(Design design) {
   for (unsigned char c : read_text(root / "host" / "pocl" / "host_pipe_endpoints.cl"))
     hash = (hash ^ c) * 1099511628211ull;
   hash = kernel_sources_hash(hash);
-  std::string source = fmt::format("/* threefold sources {:016x} */\n#include \"{}\"\n", hash, file);
+  std::string source =
+      fmt::format("/* threefold sources {:016x} */\n#include \"{}\"\n", hash, file);
   if (design == Design::hostpipes) source += "#include \"pocl/host_pipe_endpoints.cl\"\n";
   return source;
 }
@@ -39,21 +40,29 @@ class PoclKernels final : public DesignKernels {
   PoclKernels(Design design, const KernelConfig& config, PoclMode mode)
       : device_(OpenClDevice::instance()), design_(design), config_(config) {
     const int needed = kernels_running_together(design);
-    concurrent_ = needed > 1 && (mode == PoclMode::concurrent ||
-                                 (mode == PoclMode::automatic && device_.compute_units() >= needed));
-    std::string options = fmt::format("-cl-std=CL2.0 -I{} -I{}",
-                                      (threefold_source_dir() / "kernels").string(),
-                                      (threefold_source_dir() / "host").string());
-    for (const auto& [name, value] : config.defines()) options += fmt::format(" -D{}={}", name, value);
+    concurrent_ =
+        needed > 1 && (mode == PoclMode::concurrent ||
+                       (mode == PoclMode::automatic && device_.compute_units() >= needed));
+    std::string options =
+        fmt::format("-cl-std=CL2.0 -I{} -I{}", (threefold_source_dir() / "kernels").string(),
+                    (threefold_source_dir() / "host").string());
+    for (const auto& [name, value] : config.defines())
+      options += fmt::format(" -D{}={}", name, value);
     if (design == Design::channels) {
-      region_slots_ = concurrent_ ? std::max(config.ca2p_depth, 1024) : int(invocation_output_events());
-      options += fmt::format(" -D{}={}", concurrent_ ? "TF_REGION_SLOTS" : "TF_RING_SLOTS", region_slots_);
+      region_slots_ =
+          concurrent_ ? std::max(config.ca2p_depth, 1024) : int(invocation_output_events());
+      options +=
+          fmt::format(" -D{}={}", concurrent_ ? "TF_REGION_SLOTS" : "TF_RING_SLOTS", region_slots_);
     }
     program_ = device_.program(program_source(design), options);
     for (int i = 0; i < needed; ++i) queues_.push_back(device_.make_queue());
     switch (design) {
-      case Design::simple: aggregator_ = kernel("polarityAggregatorOpenCLBlock"); break;
-      case Design::combined: aggregator_ = kernel("combinedAggregatorOpenCLBlock"); break;
+      case Design::simple:
+        aggregator_ = kernel("polarityAggregatorOpenCLBlock");
+        break;
+      case Design::combined:
+        aggregator_ = kernel("combinedAggregatorOpenCLBlock");
+        break;
       case Design::channels:
         aggregator_ = kernel("combinedAggregator");
         producer_ = kernel("combinedPixelProducer");
@@ -91,7 +100,8 @@ class PoclKernels final : public DesignKernels {
                     std::span<int32_t> out) override {
     const size_t size_events = events.size() / PACKED_EVENT_STRIDE;
     if (!concurrent_ && size_events > config_.packet_events)
-      throw std::runtime_error("PoCL sequential fallback: packet larger than its rings were sized for");
+      throw std::runtime_error(
+          "PoCL sequential fallback: packet larger than its rings were sized for");
     upload(input_, events);
     ensure(output_, out.size_bytes());
     const int size = int(size_events), deadline = deadline_us(), init = initialize, fl = flush;
@@ -134,17 +144,20 @@ class PoclKernels final : public DesignKernels {
     const int needed = kernels_running_together(design_);
     if (needed == 1) return fmt::format("PoCL on {}, one kernel per invocation", device_.name());
     if (concurrent_)
-      return fmt::format("PoCL on {}, {} kernels concurrently on {} queues (rings of the declared depth)",
-                         device_.name(), needed, needed);
-    return fmt::format("PoCL on {}, SEQUENTIAL FALLBACK ({} worker threads < {} kernels): rings "
-                       "sized for a whole invocation, declared depths not exercised",
-                       device_.name(), device_.compute_units(), needed);
+      return fmt::format(
+          "PoCL on {}, {} kernels concurrently on {} queues (rings of the declared depth)",
+          device_.name(), needed, needed);
+    return fmt::format(
+        "PoCL on {}, SEQUENTIAL FALLBACK ({} worker threads < {} kernels): rings "
+        "sized for a whole invocation, declared depths not exercised",
+        device_.name(), device_.compute_units(), needed);
   }
 
  private:
   // The most events one packet can put into ca2p: one per input event, every pixel, the end.
   size_t invocation_output_events() const {
-    return config_.packet_events + size_t(NUM_SCR) * config_.params.width * config_.params.height + 2;
+    return config_.packet_events + size_t(NUM_SCR) * config_.params.width * config_.params.height +
+           2;
   }
   int deadline_us() const { return int(config_.params.deadline_us); }
 
@@ -156,7 +169,8 @@ class PoclKernels final : public DesignKernels {
   }
   void ensure(ClBuffer& buffer, size_t bytes) {
     size_t current = 0;
-    if (buffer.get()) clGetMemObjectInfo(buffer.get(), CL_MEM_SIZE, sizeof current, &current, nullptr);
+    if (buffer.get())
+      clGetMemObjectInfo(buffer.get(), CL_MEM_SIZE, sizeof current, &current, nullptr);
     if (current < bytes) buffer = device_.make_buffer(bytes);
   }
   void upload(ClBuffer& buffer, std::span<const int32_t> data) {
@@ -174,8 +188,8 @@ class PoclKernels final : public DesignKernels {
   ClBuffer zeroed_buffer(size_t ints) {
     ClBuffer buffer = device_.make_buffer(ints * sizeof(int32_t));
     const std::vector<int32_t> zeros(ints, 0);
-    cl_check(clEnqueueWriteBuffer(queues_[0].get(), buffer.get(), CL_TRUE, 0, ints * sizeof(int32_t),
-                                  zeros.data(), 0, nullptr, nullptr),
+    cl_check(clEnqueueWriteBuffer(queues_[0].get(), buffer.get(), CL_TRUE, 0,
+                                  ints * sizeof(int32_t), zeros.data(), 0, nullptr, nullptr),
              "clEnqueueWriteBuffer");
     return buffer;
   }

@@ -22,7 +22,10 @@ struct Stamped {
 class PixelArray {
  public:
   PixelArray(const SimConfig& config, Camera camera, const std::vector<float>& initial_level)
-      : config_(config), camera_(camera), reference_(initial_level), previous_(initial_level),
+      : config_(config),
+        camera_(camera),
+        reference_(initial_level),
+        previous_(initial_level),
         last_event_us_(initial_level.size(), -std::numeric_limits<double>::infinity()) {}
 
   // The pixel's level went from previous to `level` during (t0, t1].
@@ -40,7 +43,8 @@ class PixelArray {
       double t_us = t1_us;
       if (!config_.seed_frames && level != before) {
         const double crossing = reference_[i] + sign * k * step;
-        const double fraction = std::clamp((crossing - before) / (double(level) - before), 0.0, 1.0);
+        const double fraction =
+            std::clamp((crossing - before) / (double(level) - before), 0.0, 1.0);
         t_us = t0_us + fraction * (t1_us - t0_us);
       }
       if (config_.refractory_us > 0 && t_us - last_event_us_[i] < config_.refractory_us) {
@@ -125,7 +129,8 @@ SimulationResult simulate(const SimConfig& config, const std::function<void(doub
       }
     PixelArray array(config, camera, level);
     std::vector<Stamped> stamped;
-    std::poisson_distribution<int> noise_count(config.noise_hz_per_pixel * double(pixels) * step_us / 1e6);
+    std::poisson_distribution<int> noise_count(config.noise_hz_per_pixel * double(pixels) *
+                                               step_us / 1e6);
     std::uniform_int_distribution<int> pick_x(0, config.width - 1), pick_y(0, config.height - 1);
     std::uniform_real_distribution<double> pick_fraction(0.0, 1.0);
 
@@ -133,8 +138,10 @@ SimulationResult simulate(const SimConfig& config, const std::function<void(doub
       const double t0 = double(k - 1) * step_us, t1 = double(k) * step_us;
       const ObjectPose previous_pose = pose;
       pose = scene.object_at(t1 / 1e6);
-      const PixelBox a = scene.footprint(camera, previous_pose, 1), b = scene.footprint(camera, pose, 1);
-      const PixelBox box{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+      const PixelBox a = scene.footprint(camera, previous_pose, 1),
+                     b = scene.footprint(camera, pose, 1);
+      const PixelBox box{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
+                         std::max(a.y1, b.y1)};
       for (int y = box.y0; y < box.y1; ++y) {
         for (int x = box.x0; x < box.x1; ++x) {
           float lvl, depth;
@@ -152,8 +159,7 @@ SimulationResult simulate(const SimConfig& config, const std::function<void(doub
           ++cam.noise_events;
         }
       }
-      if (progress && k % 1000 == 0)
-        progress((double(camera) + double(k) / double(steps)) / 2.0);
+      if (progress && k % 1000 == 0) progress((double(camera) + double(k) / double(steps)) / 2.0);
     }
     finish_camera(config, stamped, cam, rng);
   }
@@ -176,8 +182,8 @@ void write_simulation(const SimulationResult& result, const SimConfig& config,
   merged.reserve(l.events.size() + r.events.size());
   size_t i = 0, j = 0;
   while (i < l.events.size() || j < r.events.size()) {
-    const bool take_left = j == r.events.size() ||
-                           (i < l.events.size() && l.events[i].t_us <= r.events[j].t_us);
+    const bool take_left =
+        j == r.events.size() || (i < l.events.size() && l.events[i].t_us <= r.events[j].t_us);
     const auto& cam = take_left ? l : r;
     size_t& k = take_left ? i : j;
     merged.push_back(cam.events[k]);

@@ -25,7 +25,8 @@ struct SimulationResult {
 };
 
 // `progress(fraction)` is called now and then; may be empty.
-SimulationResult simulate(const SimConfig& config, const std::function<void(double)>& progress = {});
+SimulationResult simulate(const SimConfig& config,
+                          const std::function<void(double)>& progress = {});
 
 struct SimOutputPaths {
   std::filesystem::path left, right, truth;

@@ -40,7 +40,9 @@ Texture::Texture(uint64_t seed, int size, int cells) : size_(size), texels_(size
         const int ix = int(gx), iy = int(gy);
         const double fx = gx - ix, fy = gy - iy;
         const double sx = fx * fx * (3 - 2 * fx), sy = fy * fy * (3 - 2 * fy);
-        auto at = [&](int i, int j) { return grid[size_t((j % lattice) * lattice + (i % lattice))]; };
+        auto at = [&](int i, int j) {
+          return grid[size_t((j % lattice) * lattice + (i % lattice))];
+        };
         const double top = at(ix, iy) * (1 - sx) + at(ix + 1, iy) * sx;
         const double bottom = at(ix, iy + 1) * (1 - sx) + at(ix + 1, iy + 1) * sx;
         total[size_t(y) * size + x] += amplitude * float(top * (1 - sy) + bottom * sy);
@@ -93,12 +95,14 @@ PixelBox Scene::footprint(Camera camera, const ObjectPose& pose, int margin) con
   const double u1 = f * (pose.x + pose.half_size - camera_x(camera)) / pose.z + cx_;
   const double v0 = f * (pose.y - pose.half_size) / pose.z + cy_;
   const double v1 = f * (pose.y + pose.half_size) / pose.z + cy_;
-  return PixelBox{std::max(0, int(std::floor(u0)) - margin), std::max(0, int(std::floor(v0)) - margin),
+  return PixelBox{std::max(0, int(std::floor(u0)) - margin),
+                  std::max(0, int(std::floor(v0)) - margin),
                   std::min(config_.width, int(std::ceil(u1)) + margin),
                   std::min(config_.height, int(std::ceil(v1)) + margin)};
 }
 
-void Scene::render_static(Camera camera, std::vector<float>& brightness, std::vector<float>& depth) const {
+void Scene::render_static(Camera camera, std::vector<float>& brightness,
+                          std::vector<float>& depth) const {
   brightness.assign(size_t(config_.width) * config_.height, 0.0f);
   depth.assign(brightness.size(), 0.0f);
   const double f = config_.focal_px;

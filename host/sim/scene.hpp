@@ -22,8 +22,8 @@ class Texture {
 };
 
 struct ObjectPose {
-  double x, y, z;     // centre, scene units
-  double half_size;   // half the side of the square
+  double x, y, z;    // centre, scene units
+  double half_size;  // half the side of the square
 };
 
 struct PixelBox {
@@ -39,7 +39,8 @@ class Scene {
   // The object's footprint in a camera's image at a pose, grown by `margin` px and clipped.
   PixelBox footprint(Camera camera, const ObjectPose& pose, int margin) const;
   // Brightness (linear, in (0, 1]) and depth of the static scene (bars and background).
-  void render_static(Camera camera, std::vector<float>& brightness, std::vector<float>& depth) const;
+  void render_static(Camera camera, std::vector<float>& brightness,
+                     std::vector<float>& depth) const;
   // If the object covers pixel (x, y), its brightness and depth.
   bool object_hit(Camera camera, const ObjectPose& pose, int x, int y, float& brightness,
                   float& depth) const;

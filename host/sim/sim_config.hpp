@@ -19,7 +19,7 @@ struct SimConfig {
   double refractory_us = 0.0;
   // What real sensors add.
   double noise_hz_per_pixel = 0.1;
-  double jitter_us = 0.0;          // Gaussian sigma
+  double jitter_us = 0.0;               // Gaussian sigma
   double readout_limit_ev_per_s = 0.0;  // per camera; 0 = unlimited
   // The seed's DVSSimulator instead: frames at frame_rate_hz, 8-bit grey levels, and a grey-level
   // step of n*grey_threshold becomes n identical events sharing the frame's timestamp.

@@ -30,10 +30,13 @@ bool parse(std::string_view field, T& value) {
 
 }  // namespace
 
-void write_disparity_binary(const std::filesystem::path& path, std::span<const DisparityEvent> events,
-                            int width, int height) {
+void write_disparity_binary(const std::filesystem::path& path,
+                            std::span<const DisparityEvent> events, int width, int height) {
   auto out = create(path);
-  out << magic << fmt::format("% Width {}\n% Height {}\n% record t:i64 x:u16 y:u16 d:u16 0:u16 sad:u32\n% end\n", width, height);
+  out << magic
+      << fmt::format(
+             "% Width {}\n% Height {}\n% record t:i64 x:u16 y:u16 d:u16 0:u16 sad:u32\n% end\n",
+             width, height);
   std::vector<char> buffer(events.size() * record_bytes);
   char* p = buffer.data();
   for (const DisparityEvent& e : events) {
@@ -50,12 +53,14 @@ void write_disparity_binary(const std::filesystem::path& path, std::span<const D
   if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
 }
 
-void write_disparity_csv(const std::filesystem::path& path, std::span<const DisparityEvent> events) {
+void write_disparity_csv(const std::filesystem::path& path,
+                         std::span<const DisparityEvent> events) {
   auto out = create(path);
   fmt::memory_buffer text;
   fmt::format_to(std::back_inserter(text), "t_us,x,y,disparity,sad\n");
   for (const DisparityEvent& e : events)
-    fmt::format_to(std::back_inserter(text), "{},{},{},{},{}\n", e.t_us, e.x, e.y, e.disparity, e.sad);
+    fmt::format_to(std::back_inserter(text), "{},{},{},{},{}\n", e.t_us, e.x, e.y, e.disparity,
+                   e.sad);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
 }
@@ -64,7 +69,8 @@ std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& p
   ByteSource source(path);
   std::vector<DisparityEvent> events;
   const auto head = source.peek(magic.size());
-  if (head.empty()) throw StreamError(path, FileLocation::byte(0), BadRecordKind::bad_header, "empty file");
+  if (head.empty())
+    throw StreamError(path, FileLocation::byte(0), BadRecordKind::bad_header, "empty file");
   const std::string_view start(reinterpret_cast<const char*>(head.data()), head.size());
   if (start.substr(0, magic.size()) == magic) {
     read_percent_header(source);
@@ -72,8 +78,9 @@ std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& p
       const auto bytes = source.peek(record_bytes);
       if (bytes.empty()) break;
       if (bytes.size() < record_bytes)
-        throw StreamError(path, FileLocation::byte(source.offset()), BadRecordKind::truncated_record,
-                          fmt::format("truncated record: {} of {} bytes", bytes.size(), record_bytes));
+        throw StreamError(
+            path, FileLocation::byte(source.offset()), BadRecordKind::truncated_record,
+            fmt::format("truncated record: {} of {} bytes", bytes.size(), record_bytes));
       const size_t n = bytes.size() / record_bytes;
       for (size_t i = 0; i < n; ++i) {
         const uint8_t* p = bytes.data() + i * record_bytes;
@@ -106,8 +113,9 @@ std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& p
     }
     DisparityEvent e;
     if (fields.size() != 5)
-      throw StreamError(path, FileLocation::line(number), BadRecordKind::wrong_column_count,
-                        fmt::format("{} columns, expected 5 (t_us,x,y,disparity,sad)", fields.size()));
+      throw StreamError(
+          path, FileLocation::line(number), BadRecordKind::wrong_column_count,
+          fmt::format("{} columns, expected 5 (t_us,x,y,disparity,sad)", fields.size()));
     if (!parse(fields[0], e.t_us) || !parse(fields[1], e.x) || !parse(fields[2], e.y) ||
         !parse(fields[3], e.disparity) || !parse(fields[4], e.sad))
       throw StreamError(path, FileLocation::line(number), BadRecordKind::bad_value,

@@ -12,12 +12,12 @@ namespace threefold {
 
 struct EvaluationResult {
   uint64_t disparity_events = 0;
-  uint64_t evaluated = 0;         // disparity events with a ground-truth value
-  uint64_t without_truth = 0;     // no left event at (t, x, y), or its truth is NaN (noise)
+  uint64_t evaluated = 0;          // disparity events with a ground-truth value
+  uint64_t without_truth = 0;      // no left event at (t, x, y), or its truth is NaN (noise)
   uint64_t left_input_events = 0;  // 0 when no ground truth was given
-  uint64_t within_one = 0;        // |d - d_gt| <= 1
-  uint64_t over_one = 0;          // |d - d_gt| > 1
-  uint64_t over_two = 0;          // |d - d_gt| > 2
+  uint64_t within_one = 0;         // |d - d_gt| <= 1
+  uint64_t over_one = 0;           // |d - d_gt| > 1
+  uint64_t over_two = 0;           // |d - d_gt| > 2
   double abs_error_sum = 0;
   std::vector<uint64_t> histogram;        // output events per disparity value
   std::vector<uint64_t> truth_histogram;  // evaluated events per rounded true disparity

@@ -10,8 +10,9 @@ namespace threefold {
 class LevelProducer {
  public:
   LevelProducer(int width, int height)
-      : width_(width), levels_{std::vector<int32_t>(static_cast<size_t>(width) * height, 0),
-                               std::vector<int32_t>(static_cast<size_t>(width) * height, 0)} {}
+      : width_(width),
+        levels_{std::vector<int32_t>(static_cast<size_t>(width) * height, 0),
+                std::vector<int32_t>(static_cast<size_t>(width) * height, 0)} {}
 
   PixelEvent push(const PixelEvent& aggregated) {
     int32_t& level = levels_[static_cast<size_t>(aggregated.camera)]

@@ -3,13 +3,16 @@
 namespace threefold {
 
 SoftwarePipeline::SoftwarePipeline(const StereoParams& params)
-    : aggregators_{PolarityAggregator(params.width, params.height, params.deadline_us, Camera::left),
-                   PolarityAggregator(params.width, params.height, params.deadline_us, Camera::right)},
+    : aggregators_{PolarityAggregator(params.width, params.height, params.deadline_us,
+                                      Camera::left),
+                   PolarityAggregator(params.width, params.height, params.deadline_us,
+                                      Camera::right)},
       host_(params) {}
 
 void SoftwarePipeline::forward(std::vector<DisparityEvent>& out) {
   const size_t before = out.size();
-  if (aggregated_log_) aggregated_log_->insert(aggregated_log_->end(), aggregated_.begin(), aggregated_.end());
+  if (aggregated_log_)
+    aggregated_log_->insert(aggregated_log_->end(), aggregated_.begin(), aggregated_.end());
   for (const PixelEvent& a : aggregated_) host_.push(a, out);
   counts_.aggregated_events += aggregated_.size();
   counts_.disparity_events += out.size() - before;

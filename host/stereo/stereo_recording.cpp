@@ -19,7 +19,8 @@ StereoRecording load_stereo_recording(const std::vector<std::filesystem::path>& 
     }
     recording.events.insert(recording.events.end(), chunk.events.begin(), chunk.events.end());
   }
-  for (const EventReader* reader : source.readers()) recording.bad_records.push_back(reader->bad_records());
+  for (const EventReader* reader : source.readers())
+    recording.bad_records.push_back(reader->bad_records());
   if (options.width && options.height) {
     recording.width = *options.width;
     recording.height = *options.height;

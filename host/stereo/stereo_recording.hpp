@@ -13,7 +13,7 @@ namespace threefold {
 struct StereoRecording {
   std::vector<Event> events;
   int width = 0, height = 0;
-  std::string size_source;  // "option", "header" or "coordinate range"
+  std::string size_source;                // "option", "header" or "coordinate range"
   std::vector<BadRecordLog> bad_records;  // one per file read
 };
 

@@ -40,7 +40,8 @@ Resources& Resources::operator+=(const Resources& o) {
 
 const OperationCost& CostModel::op(const std::string& key) const {
   const auto it = operations.find(key);
-  if (it == operations.end()) throw std::runtime_error(fmt::format("cost model {} has no '{}'", name, key));
+  if (it == operations.end())
+    throw std::runtime_error(fmt::format("cost model {} has no '{}'", name, key));
   return it->second;
 }
 
@@ -65,7 +66,8 @@ CostModel CostModel::load(const std::filesystem::path& path) {
   model.argument_alms_per_bit = j.at("kernel_argument").value("alms_per_bit", 0.0);
   model.argument_registers_per_bit = j.at("kernel_argument").value("registers_per_bit", 0.0);
   model.memory_alms_per_bank_port = j.at("memory_interface").value("alms_per_bank_port", 0.0);
-  model.memory_registers_per_bank_port = j.at("memory_interface").value("registers_per_bank_port", 0.0);
+  model.memory_registers_per_bank_port =
+      j.at("memory_interface").value("registers_per_bank_port", 0.0);
   model.fifo_control_alms = j.at("fifo_control").value("alms", 0.0);
   model.fifo_control_registers = j.at("fifo_control").value("registers", 0.0);
   model.routing_ns_per_fanout_doubling = value_of(j, "routing_ns_per_fanout_doubling");
@@ -82,7 +84,8 @@ Device Device::load(const std::filesystem::path& path) {
   d.m20k_blocks = value_of(j, "m20k_blocks");
   d.m20k_bits_per_block = value_of(j, "m20k_bits_per_block");
   d.dsp_blocks = value_of(j, "dsp_blocks");
-  for (const auto& shape : j.at("m20k_shapes").at("value")) d.m20k_shapes.push_back({shape[0], shape[1]});
+  for (const auto& shape : j.at("m20k_shapes").at("value"))
+    d.m20k_shapes.push_back({shape[0], shape[1]});
   d.register_fifo_max_bits = value_of(j, "register_fifo_max_bits");
   d.kernel_clock_limit_mhz = value_of(j, "kernel_clock_limit_mhz");
   const auto& bsp = j.at("board_support_package");
@@ -95,7 +98,8 @@ Device Device::load(const std::filesystem::path& path) {
 }
 
 std::filesystem::path model_data_dir() {
-  if (const char* dir = std::getenv("THREEFOLD_SOURCE_DIR")) return std::filesystem::path(dir) / "model" / "data";
+  if (const char* dir = std::getenv("THREEFOLD_SOURCE_DIR"))
+    return std::filesystem::path(dir) / "model" / "data";
   return std::filesystem::path(THREEFOLD_DEFAULT_SOURCE_DIR) / "model" / "data";
 }
 

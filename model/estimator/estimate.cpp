@@ -1,6 +1,7 @@
 #include "estimator/estimate.hpp"
 
 #include <fmt/format.h>
+#include <llvm/ADT/Triple.h>
 #include <llvm/Analysis/AssumptionCache.h>
 #include <llvm/Analysis/LoopInfo.h>
 #include <llvm/Analysis/ScalarEvolution.h>
@@ -12,7 +13,6 @@
 #include <llvm/IR/Instructions.h>
 #include <llvm/IR/IntrinsicInst.h>
 #include <llvm/IR/Module.h>
-#include <llvm/ADT/Triple.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +30,8 @@ constexpr const char* channel_write_fn = "tf_model_channel_write";
 std::string location_of(const llvm::DebugLoc& loc) {
   if (!loc) return "?";
   auto* scope = llvm::cast<llvm::DIScope>(loc.getScope());
-  return fmt::format("{}:{}", std::filesystem::path(scope->getFilename().str()).filename().string(), loc.getLine());
+  return fmt::format("{}:{}", std::filesystem::path(scope->getFilename().str()).filename().string(),
+                     loc.getLine());
 }
 
 int bits_of(llvm::Type* type, const llvm::DataLayout& layout) {
@@ -82,8 +83,10 @@ bool is_address_only(const llvm::Instruction& inst) {
       case llvm::Instruction::Shl:
       case llvm::Instruction::Mul:
       case llvm::Instruction::SExt:
-      case llvm::Instruction::ZExt: return true;
-      default: return false;
+      case llvm::Instruction::ZExt:
+        return true;
+      default:
+        return false;
     }
   };
   if (!address_op(&inst)) return false;
@@ -115,13 +118,18 @@ std::string op_class(const llvm::Instruction& inst) {
   if (is_address_only(inst)) return "cast";
   switch (inst.getOpcode()) {
     case llvm::Instruction::Add:
-    case llvm::Instruction::Sub: return "add";
-    case llvm::Instruction::ICmp: return "compare";
-    case llvm::Instruction::FCmp: return "compare";
+    case llvm::Instruction::Sub:
+      return "add";
+    case llvm::Instruction::ICmp:
+      return "compare";
+    case llvm::Instruction::FCmp:
+      return "compare";
     case llvm::Instruction::And:
     case llvm::Instruction::Or:
-    case llvm::Instruction::Xor: return "logic";
-    case llvm::Instruction::Select: return "select";
+    case llvm::Instruction::Xor:
+      return "logic";
+    case llvm::Instruction::Select:
+      return "select";
     case llvm::Instruction::Shl:
     case llvm::Instruction::LShr:
     case llvm::Instruction::AShr:
@@ -134,13 +142,19 @@ std::string op_class(const llvm::Instruction& inst) {
     case llvm::Instruction::SDiv:
     case llvm::Instruction::UDiv:
     case llvm::Instruction::SRem:
-    case llvm::Instruction::URem: return "divide";
+    case llvm::Instruction::URem:
+      return "divide";
     case llvm::Instruction::FAdd:
-    case llvm::Instruction::FSub: return "fadd";
-    case llvm::Instruction::FMul: return "fmul";
-    case llvm::Instruction::FDiv: return "fdiv";
-    case llvm::Instruction::PHI: return "phi";
-    case llvm::Instruction::GetElementPtr: return "cast";
+    case llvm::Instruction::FSub:
+      return "fadd";
+    case llvm::Instruction::FMul:
+      return "fmul";
+    case llvm::Instruction::FDiv:
+      return "fdiv";
+    case llvm::Instruction::PHI:
+      return "phi";
+    case llvm::Instruction::GetElementPtr:
+      return "cast";
     case llvm::Instruction::Trunc:
     case llvm::Instruction::ZExt:
     case llvm::Instruction::SExt:
@@ -153,18 +167,22 @@ std::string op_class(const llvm::Instruction& inst) {
     case llvm::Instruction::ShuffleVector:
     case llvm::Instruction::ExtractValue:
     case llvm::Instruction::InsertValue:
-    case llvm::Instruction::Freeze: return "cast";
+    case llvm::Instruction::Freeze:
+      return "cast";
     case llvm::Instruction::SIToFP:
     case llvm::Instruction::UIToFP:
     case llvm::Instruction::FPToSI:
-    case llvm::Instruction::FPToUI: return "fadd";
-    default: return "";
+    case llvm::Instruction::FPToUI:
+      return "fadd";
+    default:
+      return "";
   }
 }
 
 int operation_bits(const llvm::Instruction& inst, const llvm::DataLayout& layout) {
   if (llvm::isa<llvm::CmpInst>(inst)) return bits_of(inst.getOperand(0)->getType(), layout);
-  if (auto* store = llvm::dyn_cast<llvm::StoreInst>(&inst)) return bits_of(store->getValueOperand()->getType(), layout);
+  if (auto* store = llvm::dyn_cast<llvm::StoreInst>(&inst))
+    return bits_of(store->getValueOperand()->getType(), layout);
   if (const llvm::Function* f = called(inst); f && f->getName() == channel_write_fn)
     return bits_of(inst.getOperand(1)->getType(), layout);
   return bits_of(inst.getType(), layout);
@@ -187,7 +205,8 @@ struct Analysis {
     const OperationCost& c = costs.op(cls);
     const int bits = operation_bits(inst, layout);
     r.alms = c.fixed_alms + c.alms_per_bit * bits;
-    if (c.alms_per_bit_per_stage > 0) r.alms += c.alms_per_bit_per_stage * bits * std::ceil(std::log2(std::max(2, bits)));
+    if (c.alms_per_bit_per_stage > 0)
+      r.alms += c.alms_per_bit_per_stage * bits * std::ceil(std::log2(std::max(2, bits)));
     r.registers = c.fixed_registers;
     r.m20k_blocks = c.fixed_m20k_blocks;
     r.m20k_bits = c.fixed_m20k_blocks * device.m20k_bits_per_block;
@@ -211,7 +230,8 @@ struct LevelSchedule {
   int latency = 0;
 };
 
-LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks, const Analysis& a) {
+LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks,
+                             const Analysis& a) {
   LevelSchedule s;
   std::set<const llvm::Instruction*> own;
   for (const auto* block : blocks)
@@ -235,7 +255,8 @@ LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks,
 }
 
 // Address of an access as an affine recurrence of `loop`: its step, or nullptr.
-const llvm::SCEV* affine_step(llvm::ScalarEvolution& se, const llvm::Value* pointer, const llvm::Loop* loop) {
+const llvm::SCEV* affine_step(llvm::ScalarEvolution& se, const llvm::Value* pointer,
+                              const llvm::Loop* loop) {
   auto* rec = llvm::dyn_cast<llvm::SCEVAddRecExpr>(se.getSCEV(const_cast<llvm::Value*>(pointer)));
   if (!rec || rec->getLoop() != loop || !rec->isAffine()) return nullptr;
   return rec->getStepRecurrence(se);
@@ -299,7 +320,8 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
           last_use = std::max(last_use, s.start.at(u));
       // An M20K read is registered inside the block; other multi-cycle results need a register.
       const bool registered_in_block = op_class(*inst) == "local_load";
-      const int stages = (a.latency(*inst) > 0 && !registered_in_block ? 1 : 0) + (last_use - s.finish.at(inst));
+      const int stages =
+          (a.latency(*inst) > 0 && !registered_in_block ? 1 : 0) + (last_use - s.finish.at(inst));
       pipeline_registers.registers += double(bits) * stages;
     }
   };
@@ -355,9 +377,10 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
           const int rec = std::max(0, s.finish.at(store) - s.start.at(load));
           if (rec > ii) {
             ii = rec;
-            reason = fmt::format("loop-carried dependence through memory {} (load {} -> store {}, {} cycles)",
-                                 object_name(object, f), location_of(load->getDebugLoc()),
-                                 location_of(store->getDebugLoc()), rec);
+            reason = fmt::format(
+                "loop-carried dependence through memory {} (load {} -> store {}, {} cycles)",
+                object_name(object, f), location_of(load->getDebugLoc()),
+                location_of(store->getDebugLoc()), rec);
           }
         }
       }
@@ -367,7 +390,8 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
     e.ii = ii;
     e.ii_reason = reason;
     index_of[loop] = k.loops.size();
-    if (const llvm::Loop* parent = loop->getParentLoop()) k.loops[index_of[parent]].subloops.push_back(k.loops.size());
+    if (const llvm::Loop* parent = loop->getParentLoop())
+      k.loops[index_of[parent]].subloops.push_back(k.loops.size());
     k.loops.push_back(e);
   }
   // Cycles per invocation, innermost first: trip * (II + unconditional subloops) + latency.
@@ -377,10 +401,13 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
     bool known = true;
     for (size_t sub : e.subloops) {
       if (k.loops[sub].conditional) continue;
-      if (!k.loops[sub].cycles_per_invocation) known = false;
-      else per_iteration += *k.loops[sub].cycles_per_invocation;
+      if (!k.loops[sub].cycles_per_invocation)
+        known = false;
+      else
+        per_iteration += *k.loops[sub].cycles_per_invocation;
     }
-    if (known && e.trip_count) e.cycles_per_invocation = double(*e.trip_count) * per_iteration + e.latency_cycles;
+    if (known && e.trip_count)
+      e.cycles_per_invocation = double(*e.trip_count) * per_iteration + e.latency_cycles;
   }
 }
 
@@ -397,7 +424,8 @@ void accumulate_linear(const llvm::Value* v, int64_t scale, LinearAddress& out, 
     return;
   }
   if (depth < 16) {
-    if (auto* cast = llvm::dyn_cast<llvm::CastInst>(v); cast && (llvm::isa<llvm::SExtInst>(cast) || llvm::isa<llvm::ZExtInst>(cast)))
+    if (auto* cast = llvm::dyn_cast<llvm::CastInst>(v);
+        cast && (llvm::isa<llvm::SExtInst>(cast) || llvm::isa<llvm::ZExtInst>(cast)))
       return accumulate_linear(cast->getOperand(0), scale, out, depth + 1);
     if (auto* bin = llvm::dyn_cast<llvm::BinaryOperator>(v)) {
       auto* rhs_constant = llvm::dyn_cast<llvm::ConstantInt>(bin->getOperand(1));
@@ -414,12 +442,17 @@ void accumulate_linear(const llvm::Value* v, int64_t scale, LinearAddress& out, 
           accumulate_linear(bin->getOperand(1), -scale, out, depth + 1);
           return;
         case llvm::Instruction::Mul:
-          if (rhs_constant) return accumulate_linear(bin->getOperand(0), scale * rhs_constant->getSExtValue(), out, depth + 1);
+          if (rhs_constant)
+            return accumulate_linear(bin->getOperand(0), scale * rhs_constant->getSExtValue(), out,
+                                     depth + 1);
           break;
         case llvm::Instruction::Shl:
-          if (rhs_constant) return accumulate_linear(bin->getOperand(0), scale << rhs_constant->getZExtValue(), out, depth + 1);
+          if (rhs_constant)
+            return accumulate_linear(bin->getOperand(0), scale << rhs_constant->getZExtValue(), out,
+                                     depth + 1);
           break;
-        default: break;
+        default:
+          break;
       }
     }
   }
@@ -441,12 +474,14 @@ LinearAddress address_of(const llvm::Instruction& access) {
 // unrolled walk over consecutive words) are a group; the largest group sets the number of banks,
 // one access of a group per bank. Loop levels of a single-work-item kernel run one after the
 // other, so each bank needs the ports of its busiest level, not the sum.
-void estimate_memories(llvm::Function& f, llvm::LoopInfo& loops, const Analysis& a, KernelEstimate& k) {
+void estimate_memories(llvm::Function& f, llvm::LoopInfo& loops, const Analysis& a,
+                       KernelEstimate& k) {
   std::map<const llvm::GlobalVariable*, std::vector<const llvm::Instruction*>> sites;
   for (const llvm::BasicBlock& block : f)
     for (const llvm::Instruction& inst : block)
       if (auto access = memory_access(inst); access && access->local)
-        if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(access->object)) sites[global].push_back(&inst);
+        if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(access->object))
+          sites[global].push_back(&inst);
 
   for (const auto& [global, list] : sites) {
     MemoryEstimate m;
@@ -508,8 +543,8 @@ void estimate_memories(llvm::Function& f, llvm::LoopInfo& loops, const Analysis&
 
 }  // namespace
 
-DesignEstimate estimate_module(const std::string& design, llvm::Module& module, const CostModel& costs,
-                               const Device& device) {
+DesignEstimate estimate_module(const std::string& design, llvm::Module& module,
+                               const CostModel& costs, const Device& device) {
   DesignEstimate d;
   d.design = design;
   d.device = device;
@@ -532,7 +567,9 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module, 
     estimate_memories(f, loops, a, k);
 
     Resources operators, load_store_units, local_ports, channel_ends, control;
-    std::set<std::tuple<const llvm::Loop*, const llvm::Value*, std::string, std::map<const llvm::Value*, int64_t>>> lsu_groups;
+    std::set<std::tuple<const llvm::Loop*, const llvm::Value*, std::string,
+                        std::map<const llvm::Value*, int64_t>>>
+        lsu_groups;
     double worst_stage_ns = 0;
     std::string worst;
     for (const llvm::BasicBlock& block : f) {
@@ -543,17 +580,21 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module, 
         if (cls == "global_load" || cls == "global_store") {
           // Accesses of one iteration to adjacent words of one buffer share one wide LSU.
           const LinearAddress address = address_of(inst);
-          lsu_groups.insert({loops.getLoopFor(inst.getParent()), memory_access(inst)->object, cls, address.terms});
-        }
-        else if (cls == "local_load" || cls == "local_store") local_ports += r;
-        else if (cls == "channel_read" || cls == "channel_write") channel_ends += r;
-        else operators += r;
+          lsu_groups.insert({loops.getLoopFor(inst.getParent()), memory_access(inst)->object, cls,
+                             address.terms});
+        } else if (cls == "local_load" || cls == "local_store")
+          local_ports += r;
+        else if (cls == "channel_read" || cls == "channel_write")
+          channel_ends += r;
+        else
+          operators += r;
         if (cls == "channel_read" || cls == "channel_write") {
           const llvm::Value* object = llvm::getUnderlyingObject(inst.getOperand(0), 32);
           const std::string name = object_name(object, f);
           ChannelEstimate& c = channels[name];
           c.name = name;
-          if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(object); global && global->hasInitializer())
+          if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(object);
+              global && global->hasInitializer())
             if (auto* init = llvm::dyn_cast<llvm::ConstantStruct>(global->getInitializer()))
               c.depth = int(llvm::cast<llvm::ConstantInt>(init->getOperand(0))->getSExtValue());
           c.width_bits = operation_bits(inst, a.layout);
@@ -566,8 +607,10 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module, 
           }
         }
         // fmax: an operation's delay plus the routing its fanout needs, within one stage.
-        const size_t fanout = std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
-        const double stage_ns = costs.op(cls).delay_ns + costs.routing_ns_per_fanout_doubling * std::log2(double(fanout)) +
+        const size_t fanout =
+            std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
+        const double stage_ns = costs.op(cls).delay_ns +
+                                costs.routing_ns_per_fanout_doubling * std::log2(double(fanout)) +
                                 costs.register_setup_ns;
         if (stage_ns > worst_stage_ns) {
           worst_stage_ns = stage_ns;
@@ -611,7 +654,8 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module, 
                    {"channel endpoints", channel_ends},
                    {"kernel control", control}};
     for (const auto& [source, r] : k.by_source) k.total += r;
-    const double stage_fmax = worst_stage_ns > 0 ? 1000.0 / worst_stage_ns : device.kernel_clock_limit_mhz;
+    const double stage_fmax =
+        worst_stage_ns > 0 ? 1000.0 / worst_stage_ns : device.kernel_clock_limit_mhz;
     if (stage_fmax < device.kernel_clock_limit_mhz) {
       k.fmax_mhz = stage_fmax;
       k.fmax_reason = "slowest stage: " + worst;
@@ -627,12 +671,16 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module, 
       std::vector<std::string> extra;
       for (size_t sub : k.loops[i].subloops) {
         const LoopEstimate& s = k.loops[sub];
-        if (s.cycles_per_invocation && !s.conditional) cycles += *s.cycles_per_invocation;
-        else if (s.cycles_per_invocation) extra.push_back(fmt::format("+{:.0f} when {} runs", *s.cycles_per_invocation, s.location));
+        if (s.cycles_per_invocation && !s.conditional)
+          cycles += *s.cycles_per_invocation;
+        else if (s.cycles_per_invocation)
+          extra.push_back(
+              fmt::format("+{:.0f} when {} runs", *s.cycles_per_invocation, s.location));
         for (size_t inner : s.subloops)
           if (k.loops[inner].conditional && k.loops[inner].cycles_per_invocation)
-            extra.push_back(fmt::format("+{:.0f} per iteration of {} that runs {}", *k.loops[inner].cycles_per_invocation,
-                                        s.location, k.loops[inner].location));
+            extra.push_back(fmt::format("+{:.0f} per iteration of {} that runs {}",
+                                        *k.loops[inner].cycles_per_invocation, s.location,
+                                        k.loops[inner].location));
       }
       k.cycles_per_event = cycles;
       k.cycles_per_event_note = extra.empty() ? "" : fmt::format("{}", fmt::join(extra, "; "));

@@ -22,7 +22,7 @@ struct LoopEstimate {
   int ii = 1;
   std::string ii_reason;
   int latency_cycles = 0;
-  bool conditional = false;  // runs only on some iterations of its parent
+  bool conditional = false;      // runs only on some iterations of its parent
   std::vector<size_t> subloops;  // indices into KernelEstimate::loops
   // Cycles of one invocation (trip * II + latency, with unconditional subloops), when known.
   std::optional<double> cycles_per_invocation;
@@ -59,7 +59,7 @@ struct KernelEstimate {
   Resources total;
   double fmax_mhz = 0;
   std::string fmax_reason;
-  std::optional<size_t> critical_loop;  // the loop that limits the kernel
+  std::optional<size_t> critical_loop;     // the loop that limits the kernel
   std::optional<double> cycles_per_event;  // of the outermost data-dependent loop's iteration
   std::string cycles_per_event_note;
 };
@@ -74,7 +74,7 @@ struct DesignEstimate {
   Device device;
 };
 
-DesignEstimate estimate_module(const std::string& design, llvm::Module& module, const CostModel& costs,
-                               const Device& device);
+DesignEstimate estimate_module(const std::string& design, llvm::Module& module,
+                               const CostModel& costs, const Device& device);
 
 }  // namespace threefold::model

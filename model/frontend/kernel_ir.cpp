@@ -74,8 +74,10 @@ void forbid_unasked_unrolling(llvm::Module& module) {
       if (asks_for_unrolling(loop->getLoopID())) continue;
       llvm::SmallVector<llvm::Metadata*, 4> operands{nullptr};
       if (llvm::MDNode* existing = loop->getLoopID())
-        for (unsigned i = 1; i < existing->getNumOperands(); ++i) operands.push_back(existing->getOperand(i));
-      operands.push_back(llvm::MDNode::get(context, {llvm::MDString::get(context, "llvm.loop.unroll.disable")}));
+        for (unsigned i = 1; i < existing->getNumOperands(); ++i)
+          operands.push_back(existing->getOperand(i));
+      operands.push_back(
+          llvm::MDNode::get(context, {llvm::MDString::get(context, "llvm.loop.unroll.disable")}));
       llvm::MDNode* id = llvm::MDNode::getDistinct(context, operands);
       id->replaceOperandWith(0, id);
       loop->setLoopID(id);
@@ -88,13 +90,15 @@ void forbid_unasked_unrolling(llvm::Module& module) {
 void apply_hls_transforms(llvm::Module& module) {
   // Full inlining: an HLS compiler builds one datapath per kernel.
   for (llvm::Function& function : module) {
-    if (function.isDeclaration() || function.getCallingConv() == llvm::CallingConv::SPIR_KERNEL) continue;
+    if (function.isDeclaration() || function.getCallingConv() == llvm::CallingConv::SPIR_KERNEL)
+      continue;
     function.removeFnAttr(llvm::Attribute::NoInline);
     function.removeFnAttr(llvm::Attribute::OptimizeNone);
     function.addFnAttr(llvm::Attribute::AlwaysInline);
   }
   for (llvm::Function& function : module) function.removeFnAttr(llvm::Attribute::OptimizeNone);
-  run_pipeline(module, "always-inline,function(sroa,mem2reg,instcombine,simplifycfg,loop-simplify,lcssa)");
+  run_pipeline(module,
+               "always-inline,function(sroa,mem2reg,instcombine,simplifycfg,loop-simplify,lcssa)");
   forbid_unasked_unrolling(module);
   // Unrolling as asked; no vectoriser runs. No reassociation either: it would rewrite an
   // unrolled walk's shared base + k into (base' + k) + y * W, one adder per unrolled access.
@@ -106,13 +110,15 @@ void apply_hls_transforms(llvm::Module& module) {
 KernelIr compile_kernel_ir(const std::filesystem::path& source,
                            const std::map<std::string, std::string>& defines) {
   const auto kernels_dir = std::filesystem::path(THREEFOLD_DEFAULT_SOURCE_DIR) / "kernels";
-  const auto work = std::filesystem::temp_directory_path() / fmt::format("threefold-ir-{}", getpid());
+  const auto work =
+      std::filesystem::temp_directory_path() / fmt::format("threefold-ir-{}", getpid());
   std::filesystem::create_directories(work);
   const auto bitcode = work / (source.stem().string() + ".bc");
   const auto log = work / "clang.log";
   std::string command = fmt::format(
       "clang-15 -x cl -cl-std=CL2.0 -target spir64 -O0 -Xclang -disable-O0-optnone "
-      "-Xclang -finclude-default-header -gline-tables-only -cl-kernel-arg-info -fno-discard-value-names "
+      "-Xclang -finclude-default-header -gline-tables-only -cl-kernel-arg-info "
+      "-fno-discard-value-names "
       "-emit-llvm -c -DTHREEFOLD_TARGET_MODEL "
       "-I{} -I{} '{}' -o '{}'",
       kernels_dir.string(), source.parent_path().string(), source.string(), bitcode.string());

@@ -18,7 +18,8 @@ std::vector<uint8_t> load(const std::string& name) {
 
 std::vector<uint8_t> synthetic_dat(size_t events) {
   std::vector<uint8_t> bytes;
-  const std::string header = "% Data file containing CD events.\n% Version 2\n% Width 1280\n% Height 720\n";
+  const std::string header =
+      "% Data file containing CD events.\n% Version 2\n% Width 1280\n% Height 720\n";
   bytes.insert(bytes.end(), header.begin(), header.end());
   bytes.push_back(0x00);
   bytes.push_back(0x08);
@@ -26,7 +27,8 @@ std::vector<uint8_t> synthetic_dat(size_t events) {
   uint32_t t = 0;
   for (size_t i = 0; i < events; ++i) {
     t += static_cast<uint32_t>(rng() % 2);
-    const auto data = static_cast<uint32_t>((rng() % 1280) | (rng() % 720) << 14 | (rng() % 2) << 28);
+    const auto data =
+        static_cast<uint32_t>((rng() % 1280) | (rng() % 720) << 14 | (rng() % 2) << 28);
     for (uint32_t word : {t, data})
       for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<uint8_t>(word >> (8 * b)));
   }

@@ -9,8 +9,10 @@ namespace threefold {
 namespace {
 
 const StereoRecording& scene() {
-  static const StereoRecording recording = load_stereo_recording(
-      {std::string(THREEFOLD_SCENE_DIR) + "/left.dat", std::string(THREEFOLD_SCENE_DIR) + "/right.dat"}, {});
+  static const StereoRecording recording =
+      load_stereo_recording({std::string(THREEFOLD_SCENE_DIR) + "/left.dat",
+                             std::string(THREEFOLD_SCENE_DIR) + "/right.dat"},
+                            {});
   return recording;
 }
 
@@ -29,7 +31,8 @@ void BM_SoftwareReference(benchmark::State& state) {
     inputs += recording.events.size();
     disparities += out.size();
   }
-  state.counters["input_events_per_s"] = benchmark::Counter(double(inputs), benchmark::Counter::kIsRate);
+  state.counters["input_events_per_s"] =
+      benchmark::Counter(double(inputs), benchmark::Counter::kIsRate);
   state.counters["disparity_events_per_s"] =
       benchmark::Counter(double(disparities), benchmark::Counter::kIsRate);
 }

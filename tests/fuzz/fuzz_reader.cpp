@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     ReadOptions options;
     options.skip_bad = skip_bad;
     try {
-      auto reader = open_reader(ByteSource(std::vector<uint8_t>(data, data + size), "fuzz"),
-                                options, format);
+      auto reader =
+          open_reader(ByteSource(std::vector<uint8_t>(data, data + size), "fuzz"), options, format);
       EventChunk chunk;
       while (reader->read(chunk, 1000)) {
       }

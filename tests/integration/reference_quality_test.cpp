@@ -31,8 +31,9 @@ TEST(ReferenceQuality, BundledSceneBeatsChanceByFar) {
   EXPECT_EQ(recording.size_source, "header");
   const auto out = run_reference(recording, {});
   const auto r = evaluate(out, dir / "truth.txt", {});
-  std::printf("bundled scene: match rate %.2f%%, MAE %.3f px, 1PE %.2f%%, 2PE %.2f%%, density %.4f\n",
-              100 * r.match_rate(), r.mean_abs_error(), 100 * r.one_pe(), 100 * r.two_pe(), r.density());
+  std::printf(
+      "bundled scene: match rate %.2f%%, MAE %.3f px, 1PE %.2f%%, 2PE %.2f%%, density %.4f\n",
+      100 * r.match_rate(), r.mean_abs_error(), 100 * r.one_pe(), 100 * r.two_pe(), r.density());
   EXPECT_GE(r.match_rate(), 0.50);
   EXPECT_EQ(r.evaluated + r.without_truth, r.disparity_events);
   EXPECT_GT(r.evaluated, r.disparity_events * 9 / 10);
@@ -44,12 +45,14 @@ TEST(ReferenceQuality, NstLogoPeaksAtTheThreePlanes) {
   ReadOptions options;
   options.left_camera_id = 1;
   options.width = options.height = 128;
-  const auto recording = load_stereo_recording({streams / "nstlogo_disp12-8-3.stereo.txt"}, options);
+  const auto recording =
+      load_stereo_recording({streams / "nstlogo_disp12-8-3.stereo.txt"}, options);
   const auto peaks = evaluate(run_reference(recording, {})).largest_peaks(3);
   ASSERT_EQ(peaks.size(), 3u);
   std::vector<int> expected{12, 8, 3};
   for (int plane : expected) {
-    const bool found = std::any_of(peaks.begin(), peaks.end(), [&](int p) { return std::abs(p - plane) <= 1; });
+    const bool found =
+        std::any_of(peaks.begin(), peaks.end(), [&](int p) { return std::abs(p - plane) <= 1; });
     EXPECT_TRUE(found) << "no peak within 1 px of " << plane << "; peaks " << peaks[0] << ", "
                        << peaks[1] << ", " << peaks[2];
   }

@@ -25,7 +25,8 @@ RunSpec spec_for(const std::string& design, Target target, const StereoRecording
 
 std::vector<PixelEvent> sorted(std::vector<PixelEvent> events) {
   std::sort(events.begin(), events.end(), [](const PixelEvent& a, const PixelEvent& b) {
-    return std::tuple(a.t_us, int(a.camera), a.y, a.x) < std::tuple(b.t_us, int(b.camera), b.y, b.x);
+    return std::tuple(a.t_us, int(a.camera), a.y, a.x) <
+           std::tuple(b.t_us, int(b.camera), b.y, b.x);
   });
   return events;
 }
@@ -38,7 +39,8 @@ TEST_P(DesignEquivalence, GoldenAndPoclAreBitIdenticalAndMatchTheReference) {
   if (!test::load_named_recording(name, recording)) GTEST_SKIP() << "../shared/streams is missing";
   const auto golden = run_design(spec_for(design, Target::golden, recording), recording.events).run;
   const auto pocl = run_design(spec_for(design, Target::pocl, recording), recording.events).run;
-  const auto reference = run_design(spec_for("software", Target::golden, recording), recording.events).run;
+  const auto reference =
+      run_design(spec_for("software", Target::golden, recording), recording.events).run;
 
   ASSERT_GT(golden.disparities.size(), 100u);
   EXPECT_EQ(golden.device_events, pocl.device_events);
@@ -63,7 +65,8 @@ std::string param_name(const ::testing::TestParamInfo<Param>& info) {
 
 const auto designs = ::testing::Values("simple", "hostpipes", "combined", "channels");
 INSTANTIATE_TEST_SUITE_P(SharedStreams, DesignEquivalence,
-                         ::testing::Combine(designs, ::testing::Values("nstlogo", "moving_persons")),
+                         ::testing::Combine(designs,
+                                            ::testing::Values("nstlogo", "moving_persons")),
                          param_name);
 INSTANTIATE_TEST_SUITE_P(BundledScene, DesignEquivalence,
                          ::testing::Combine(designs, ::testing::Values("scene")), param_name);

@@ -11,10 +11,11 @@ namespace {
 class KernelParameters : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!test::load_named_recording("moving_persons", recording_)) GTEST_SKIP() << "no shared streams";
+    if (!test::load_named_recording("moving_persons", recording_))
+      GTEST_SKIP() << "no shared streams";
   }
-  DesignRun run(const std::string& design, Target target, int unroll = 0, size_t packet = default_packet_events,
-                PoclMode mode = PoclMode::automatic) {
+  DesignRun run(const std::string& design, Target target, int unroll = 0,
+                size_t packet = default_packet_events, PoclMode mode = PoclMode::automatic) {
     RunSpec spec;
     spec.design = design;
     spec.target = target;
@@ -56,9 +57,11 @@ TEST_F(KernelParameters, PacketSizeChangesNothingForCanonicalDesigns) {
 
 TEST_F(KernelParameters, PoclSequentialFallbackGivesTheSameEvents) {
   for (const char* design : {"hostpipes", "channels"}) {
-    const DesignRun concurrent = run(design, Target::pocl, 0, default_packet_events, PoclMode::concurrent);
+    const DesignRun concurrent =
+        run(design, Target::pocl, 0, default_packet_events, PoclMode::concurrent);
     EXPECT_NE(last_mode_.find("concurrently"), std::string::npos) << last_mode_;
-    const DesignRun sequential = run(design, Target::pocl, 0, default_packet_events, PoclMode::sequential);
+    const DesignRun sequential =
+        run(design, Target::pocl, 0, default_packet_events, PoclMode::sequential);
     EXPECT_NE(last_mode_.find("SEQUENTIAL FALLBACK"), std::string::npos) << last_mode_;
     EXPECT_EQ(sequential.device_events, concurrent.device_events) << design;
     EXPECT_EQ(sequential.disparities, concurrent.disparities) << design;

@@ -10,7 +10,12 @@ namespace threefold::test {
 class NaiveAggregator {
  public:
   NaiveAggregator(int w, int h, int64_t deadline, Camera camera)
-      : w_(w), h_(h), deadline_(deadline), camera_(camera), acc_(size_t(w) * h), last_(size_t(w) * h),
+      : w_(w),
+        h_(h),
+        deadline_(deadline),
+        camera_(camera),
+        acc_(size_t(w) * h),
+        last_(size_t(w) * h),
         occupied_(size_t(w) * h, false) {}
   void push(const Event& e, std::vector<PixelEvent>& out) {
     for (int y = 0; y < h_; ++y)
@@ -46,8 +51,9 @@ class NaiveAggregator {
 };
 
 // SAD disparity on explicit frames, outside reading as 0.
-inline DisparityEvent naive_disparity(const std::vector<int32_t>& left, const std::vector<int32_t>& right,
-                                      const StereoParams& p, int64_t t, int x, int y) {
+inline DisparityEvent naive_disparity(const std::vector<int32_t>& left,
+                                      const std::vector<int32_t>& right, const StereoParams& p,
+                                      int64_t t, int x, int y) {
   auto at = [&](const std::vector<int32_t>& f, int xx, int yy) {
     return (xx < 0 || yy < 0 || xx >= p.width || yy >= p.height) ? 0 : f[size_t(yy) * p.width + xx];
   };

@@ -27,7 +27,8 @@ std::filesystem::path temp_dir() {
 std::filesystem::path write_file(const std::string& name, const std::vector<uint8_t>& bytes) {
   const auto path = temp_dir() / name;
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   return path;
 }
 
@@ -63,7 +64,8 @@ std::vector<Event> read_all(EventReader& reader, size_t chunk_events,
   while (reader.read(chunk, chunk_events)) {
     events.insert(events.end(), chunk.events.begin(), chunk.events.end());
     if (ground_truth)
-      ground_truth->insert(ground_truth->end(), chunk.ground_truth.begin(), chunk.ground_truth.end());
+      ground_truth->insert(ground_truth->end(), chunk.ground_truth.begin(),
+                           chunk.ground_truth.end());
   }
   return events;
 }

@@ -5,7 +5,7 @@ namespace kernel {
 #include "stereo/simple.cl"
 }
 
-extern "C" void tf_simple_aggregate(const int* buffer, int size, int deadline_us, int* out,
-                                    int scr, int initialize, int flush) {
+extern "C" void tf_simple_aggregate(const int* buffer, int size, int deadline_us, int* out, int scr,
+                                    int initialize, int flush) {
   kernel::polarityAggregatorOpenCLBlock(buffer, size, deadline_us, out, scr, initialize, flush);
 }

@@ -115,9 +115,9 @@ TEST(BadInput, UnknownDatEventTypeIsRejected) {
 TEST(BadInput, UnknownEvt2WordTypeIsRejected) {
   std::vector<uint8_t> bytes;
   append_text(bytes, "% evt 2.0\n");
-  append_u32(bytes, 0x8u << 28 | 5);       // TIME_HIGH
+  append_u32(bytes, 0x8u << 28 | 5);        // TIME_HIGH
   append_u32(bytes, 0x1u << 28 | 3 << 11);  // CD_ON
-  append_u32(bytes, 0x3u << 28);           // reserved type
+  append_u32(bytes, 0x3u << 28);            // reserved type
   const auto path = test::write_file("type.raw", bytes);
   EXPECT_NE(error_of(path).find("byte 18: unknown EVT 2.0 word type 0x3"), std::string::npos)
       << error_of(path);
@@ -154,7 +154,8 @@ TEST(BadInput, TextCoordinatesOutsideAGivenSensorAreRejected) {
 }
 
 TEST(BadInput, TimestampsGoingBackwardsAreRejected) {
-  const auto path = test::write_file("backwards.dat", cd_dat({{10, 1, 2, 1}, {20, 1, 2, 1}, {15, 1, 2, 1}}));
+  const auto path =
+      test::write_file("backwards.dat", cd_dat({{10, 1, 2, 1}, {20, 1, 2, 1}, {15, 1, 2, 1}}));
   const std::string message = error_of(path);
   EXPECT_NE(message.find("byte " + std::to_string(cd_dat_header_bytes + 16) +
                          ": timestamp 15 us after 20 us"),
@@ -163,7 +164,8 @@ TEST(BadInput, TimestampsGoingBackwardsAreRejected) {
 }
 
 TEST(BadInput, TextTimestampsGoingBackwardsNameTheLineAndCamera) {
-  const auto path = test::write_file("backwards.txt", "10 1 1 1 0\n5 1 1 1 1\n20 1 1 1 0\n12 1 1 1 0\n");
+  const auto path =
+      test::write_file("backwards.txt", "10 1 1 1 0\n5 1 1 1 1\n20 1 1 1 0\n12 1 1 1 0\n");
   EXPECT_NE(error_of(path).find("line 4: timestamp 12 us after 20 us on the left camera"),
             std::string::npos)
       << error_of(path);

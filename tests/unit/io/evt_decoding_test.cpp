@@ -14,9 +14,9 @@ using test::append_u32;
 TEST(Evt2, TimeHighAndLowCombine) {
   std::vector<uint8_t> bytes;
   append_text(bytes, "% evt 2.0\n% format EVT2;height=480;width=640\n");
-  append_u32(bytes, 0x8u << 28 | 100);                          // time high = 100 << 6
+  append_u32(bytes, 0x8u << 28 | 100);                         // time high = 100 << 6
   append_u32(bytes, 0x1u << 28 | 5u << 22 | 17u << 11 | 33u);  // ON at x 17, y 33, t low 5
-  append_u32(bytes, 0xAu << 28);                                // a trigger: not a CD event
+  append_u32(bytes, 0xAu << 28);                               // a trigger: not a CD event
   append_u32(bytes, 0x0u << 28 | 7u << 22 | 639u << 11 | 479u);
   auto reader = open_reader(test::write_file("a.raw", bytes));
   EXPECT_EQ(reader->header().width, 640);
@@ -34,10 +34,10 @@ std::vector<uint8_t> evt3_header() {
 
 TEST(Evt3, VectorsExpandFromTheBaseX) {
   auto bytes = evt3_header();
-  append_u16(bytes, 0x8000 | 1);            // TIME_HIGH 1
-  append_u16(bytes, 0x6000 | 10);           // TIME_LOW 10 -> t = 4106
-  append_u16(bytes, 0x0000 | 7);            // y = 7
-  append_u16(bytes, 0x3000 | 1 << 11 | 20);  // base x 20, ON
+  append_u16(bytes, 0x8000 | 1);               // TIME_HIGH 1
+  append_u16(bytes, 0x6000 | 10);              // TIME_LOW 10 -> t = 4106
+  append_u16(bytes, 0x0000 | 7);               // y = 7
+  append_u16(bytes, 0x3000 | 1 << 11 | 20);    // base x 20, ON
   append_u16(bytes, 0x4000 | 0b100000000101);  // x 20, 22, 31
   append_u16(bytes, 0x5000 | 0b00000011);      // x 32, 33
   append_u16(bytes, 0x2000 | 5);               // single OFF at x 5
@@ -58,7 +58,7 @@ TEST(Evt3, SmallTimeLowBackStepIsNotAWrap) {
   append_u16(bytes, 0x8000 | 2);
   append_u16(bytes, 0x6000 | 100);
   append_u16(bytes, 0x0000 | 1);
-  append_u16(bytes, 0x2000 | 1);  // t = 2*4096 + 100
+  append_u16(bytes, 0x2000 | 1);   // t = 2*4096 + 100
   append_u16(bytes, 0x6000 | 97);  // steps back 3 us inside the same TIME_HIGH period
   append_u16(bytes, 0x2000 | 2);
   append_u16(bytes, 0x6000 | 120);

@@ -7,8 +7,10 @@ namespace {
 
 TEST(RateTimeline, BinsEventsPerCameraFromTheFirstBin) {
   RateTimeline timeline(1000);
-  const std::vector<Event> events{{2500, 0, 0, 1, Camera::left}, {2999, 0, 0, 1, Camera::right},
-                                  {3000, 0, 0, 1, Camera::left}, {6100, 0, 0, 1, Camera::left}};
+  const std::vector<Event> events{{2500, 0, 0, 1, Camera::left},
+                                  {2999, 0, 0, 1, Camera::right},
+                                  {3000, 0, 0, 1, Camera::left},
+                                  {6100, 0, 0, 1, Camera::left}};
   timeline.add(events);
   EXPECT_EQ(timeline.first_bin_start_us(), 2000);
   ASSERT_EQ(timeline.counts().size(), 5u);

@@ -58,10 +58,14 @@ INSTANTIATE_TEST_SUITE_P(Writers, RoundTrip,
                                            Case{StreamFormat::csv, 640, 480}),
                          [](const auto& param_info) {
                            switch (param_info.param.format) {
-                             case StreamFormat::dat_cd: return std::string("DatCd");
-                             case StreamFormat::dat_legacy: return std::string("DatLegacy");
-                             case StreamFormat::csv: return std::string("Csv");
-                             default: return std::string("Text");
+                             case StreamFormat::dat_cd:
+                               return std::string("DatCd");
+                             case StreamFormat::dat_legacy:
+                               return std::string("DatLegacy");
+                             case StreamFormat::csv:
+                               return std::string("Csv");
+                             default:
+                               return std::string("Text");
                            }
                          });
 
@@ -71,7 +75,8 @@ TEST(RoundTripStereo, TextWithCameraAndGroundTruthColumns) {
   for (size_t i = 0; i < events.size(); ++i) truth.push_back(static_cast<float>(i % 40) * 0.25f);
   const auto path = test::temp_dir() / "stereo.txt";
   {
-    auto writer = open_writer(path, StreamFormat::text, {.camera_column = true, .ground_truth_column = true});
+    auto writer =
+        open_writer(path, StreamFormat::text, {.camera_column = true, .ground_truth_column = true});
     writer->write(events, truth);
     writer->finish();
   }

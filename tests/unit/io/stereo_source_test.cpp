@@ -17,14 +17,15 @@ std::vector<Event> read_merged(StereoSource& source, size_t chunk) {
 
 TEST(StereoSource, LeftBeforeRightOnEqualTimesFromOneFile) {
   // Right events listed first at t = 10; file order kept among same-camera equal times.
-  const auto path = test::write_file("s.txt",
-                                     "10 1 1 1 1\n10 2 2 1 0\n10 3 3 1 0\n10 4 4 1 1\n12 5 5 1 1\n11 6 6 1 0\n");
+  const auto path = test::write_file(
+      "s.txt", "10 1 1 1 1\n10 2 2 1 0\n10 3 3 1 0\n10 4 4 1 1\n12 5 5 1 1\n11 6 6 1 0\n");
   for (size_t chunk : {1u, 2u, 100u}) {
     auto source = StereoSource::open_single(path, {});
     const auto events = read_merged(source, chunk);
     ASSERT_EQ(events.size(), 6u);
     const int expected_x[] = {2, 3, 1, 4, 6, 5};
-    for (size_t i = 0; i < 6; ++i) EXPECT_EQ(events[i].x, expected_x[i]) << "chunk " << chunk << " i " << i;
+    for (size_t i = 0; i < 6; ++i)
+      EXPECT_EQ(events[i].x, expected_x[i]) << "chunk " << chunk << " i " << i;
   }
 }
 
@@ -35,8 +36,8 @@ TEST(StereoSource, PairOfFilesMergesWithCameraSet) {
   const auto events = read_merged(source, 2);
   ASSERT_EQ(events.size(), 6u);
   const int expected_x[] = {7, 1, 2, 3, 8, 9};
-  const Camera expected_camera[] = {Camera::right, Camera::left, Camera::left,
-                                    Camera::left, Camera::right, Camera::right};
+  const Camera expected_camera[] = {Camera::right, Camera::left,  Camera::left,
+                                    Camera::left,  Camera::right, Camera::right};
   for (size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(events[i].x, expected_x[i]);
     EXPECT_EQ(events[i].camera, expected_camera[i]);

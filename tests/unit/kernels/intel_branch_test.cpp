@@ -23,15 +23,18 @@ Command run(const std::string& command) {
   std::string output;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0) output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0)
+    output.append(buffer.data(), n);
   const int status = pclose(pipe.release());
   return {status, output};
 }
 
 std::string preprocess_intel(const std::string& design) {
   const auto kernels = test::source_dir() / "kernels";
-  const auto result = run(std::string(THREEFOLD_CLANG) + " -x cl -cl-std=CL2.0 -cl-no-stdinc -E -P -DTHREEFOLD_TARGET_INTEL -I" +
-                          kernels.string() + " " + (kernels / "stereo" / (design + ".cl")).string());
+  const auto result =
+      run(std::string(THREEFOLD_CLANG) +
+          " -x cl -cl-std=CL2.0 -cl-no-stdinc -E -P -DTHREEFOLD_TARGET_INTEL -I" +
+          kernels.string() + " " + (kernels / "stereo" / (design + ".cl")).string());
   EXPECT_EQ(result.status, 0) << result.output;
   return result.output;
 }
@@ -49,7 +52,8 @@ void expect_well_formed(const std::string& design, const std::string& text) {
 TEST(IntelBranch, ChannelsUseTheSdkSyntax) {
   const std::string text = preprocess_intel("channels");
   EXPECT_NE(text.find("#pragma OPENCL EXTENSION cl_intel_channels : enable"), std::string::npos);
-  EXPECT_TRUE(std::regex_search(text, std::regex(R"(channel int4 ca2p __attribute__\(\(depth\(16\)\)\);)")))
+  EXPECT_TRUE(
+      std::regex_search(text, std::regex(R"(channel int4 ca2p __attribute__\(\(depth\(16\)\)\);)")))
       << text.substr(0, 600);
   EXPECT_NE(text.find("write_channel_intel(ca2p, tx)"), std::string::npos);
   EXPECT_NE(text.find("read_channel_intel(ca2p)"), std::string::npos);
@@ -64,10 +68,13 @@ TEST(IntelBranch, ChannelsUseTheSdkSyntax) {
 
 TEST(IntelBranch, HostPipesUseTheSdkSyntax) {
   const std::string text = preprocess_intel("hostpipes");
-  EXPECT_NE(text.find("__attribute__((intel_host_accessible, blocking)) __read_only pipe int4 host_in"),
-            std::string::npos);
-  EXPECT_NE(text.find("__attribute__((intel_host_accessible, blocking)) __write_only pipe int4 device_out"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find("__attribute__((intel_host_accessible, blocking)) __read_only pipe int4 host_in"),
+      std::string::npos);
+  EXPECT_NE(
+      text.find(
+          "__attribute__((intel_host_accessible, blocking)) __write_only pipe int4 device_out"),
+      std::string::npos);
   EXPECT_NE(text.find("read_pipe(host_in, &indata)"), std::string::npos);
   EXPECT_NE(text.find("write_pipe(ch_out, &od)"), std::string::npos);
   expect_well_formed("hostpipes", text);
@@ -77,7 +84,8 @@ TEST(IntelBranch, BufferDesignsAreWellFormed) {
   for (const char* design : {"simple", "combined"}) {
     const std::string text = preprocess_intel(design);
     EXPECT_NE(text.find("#pragma unroll 320"), std::string::npos) << design;
-    EXPECT_EQ(text.find("__global int rpol"), std::string::npos) << design << ": no program-scope arrays for aoc";
+    EXPECT_EQ(text.find("__global int rpol"), std::string::npos)
+        << design << ": no program-scope arrays for aoc";
     expect_well_formed(design, text);
   }
 }

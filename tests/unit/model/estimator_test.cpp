@@ -44,10 +44,12 @@ TEST(Estimator, ArrayReadThreeTimesIsReplicatedThreeTimesOrDoublePumpedOnce) {
 
 TEST(Estimator, IntegerDivideCostsFarMoreThanAnAdd) {
   const auto add = estimate_source(kernel("arithmetic.cl"), "add", {}, "unit");
-  const auto divide = estimate_source(kernel("arithmetic.cl"), "divide", {{"USE_DIVIDE", "1"}}, "unit");
+  const auto divide =
+      estimate_source(kernel("arithmetic.cl"), "divide", {{"USE_DIVIDE", "1"}}, "unit");
   const double add_alms = add.kernels.at(0).by_source.at("operators").alms;
   const double divide_alms = divide.kernels.at(0).by_source.at("operators").alms;
-  // The kernels differ in one 32-bit operation: unit costs 10 ALMs per bit for a divide, 1 for an add.
+  // The kernels differ in one 32-bit operation: unit costs 10 ALMs per bit for a divide, 1 for an
+  // add.
   EXPECT_GE(divide_alms - add_alms, 5 * 32) << add_alms << " vs " << divide_alms;
   EXPECT_GT(only_loop(divide).latency_cycles, only_loop(add).latency_cycles + 5);
 }
@@ -76,7 +78,9 @@ TEST(Estimator, HalvingTheUnrollFactorHalvesTheScanAndDoublesItsTrips) {
   EXPECT_EQ(t8.front(), 2u);  // 16 pixels in steps of 8
   EXPECT_EQ(t4.front(), 4u);  // twice the trips at half the unroll
   EXPECT_EQ(t2.front(), 8u);
-  const auto alms = [](const DesignEstimate& d) { return d.kernels[0].by_source.at("operators").alms; };
+  const auto alms = [](const DesignEstimate& d) {
+    return d.kernels[0].by_source.at("operators").alms;
+  };
   EXPECT_LT(alms(u4), alms(u8));
   EXPECT_LT(alms(u2), alms(u4));
   EXPECT_TRUE(check_loop_trips(scan(16)).empty()) << "a fully unrolled scan is no loop at all";
@@ -101,7 +105,8 @@ TEST(Estimator, BankingFollowsTheUnrolledWalk) {
   config.params.height = 4;
   const auto d = estimate_design("combined", config, "unit");
   const auto& memories = d.kernels.at(0).memories;
-  const auto rtime = std::find_if(memories.begin(), memories.end(), [](const auto& m) { return m.name == "rtime"; });
+  const auto rtime = std::find_if(memories.begin(), memories.end(),
+                                  [](const auto& m) { return m.name == "rtime"; });
   ASSERT_NE(rtime, memories.end());
   EXPECT_EQ(rtime->banks, 16) << "one bank per unrolled pixel of a row";
   EXPECT_EQ(rtime->replicates, 1);

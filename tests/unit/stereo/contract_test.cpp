@@ -152,8 +152,11 @@ TEST(Property, FastAggregatorEqualsTheLiteralOne) {
 TEST(Property, FastSadEqualsTheLiteralOne) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 10; ++trial) {
-    StereoParams p{.width = 10 + int(rng() % 30), .height = 5 + int(rng() % 10), .deadline_us = 1,
-                   .block_radius = int(rng() % 4), .disparities = 1 + int(rng() % 40)};
+    StereoParams p{.width = 10 + int(rng() % 30),
+                   .height = 5 + int(rng() % 10),
+                   .deadline_us = 1,
+                   .block_radius = int(rng() % 4),
+                   .disparities = 1 + int(rng() % 40)};
     DisparityMatcher m(p);
     std::vector<int32_t> left(size_t(p.width) * p.height, 0), right(left.size(), 0);
     DisparityEvent got;
@@ -163,7 +166,8 @@ TEST(Property, FastSadEqualsTheLiteralOne) {
       const Camera c = rng() % 2 ? Camera::left : Camera::right;
       (c == Camera::left ? left : right)[size_t(y) * p.width + x] = v;
       if (m.push({i, uint16_t(x), uint16_t(y), v, c}, got)) {
-        ASSERT_EQ(got, test::naive_disparity(left, right, p, i, x, y)) << "trial " << trial << " i " << i;
+        ASSERT_EQ(got, test::naive_disparity(left, right, p, i, x, y))
+            << "trial " << trial << " i " << i;
       }
     }
   }

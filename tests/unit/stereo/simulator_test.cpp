@@ -72,7 +72,8 @@ TEST(Simulator, GroundTruthSweepsTheObjectsDisparityRange) {
   }
   EXPECT_NEAR(lowest, 14.0, 0.5);
   EXPECT_NEAR(highest, 29.0, 0.5);
-  for (size_t i = 1; i < left.events.size(); ++i) ASSERT_LE(left.events[i - 1].t_us, left.events[i].t_us);
+  for (size_t i = 1; i < left.events.size(); ++i)
+    ASSERT_LE(left.events[i - 1].t_us, left.events[i].t_us);
 }
 
 TEST(Simulator, NoiseEventsHaveNoGroundTruth) {
