@@ -17,6 +17,7 @@ function(threefold_gtest name)
   gtest_discover_tests(${name}
     TEST_PREFIX "${T_AREA}/"
     DISCOVERY_TIMEOUT 30
+    NO_PRETTY_VALUES
     PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ${fixture_property})
 endfunction()
 
@@ -63,7 +64,19 @@ set_tests_properties(pocl/platform_available PROPERTIES LABELS pocl TIMEOUT 60 F
 threefold_gtest(pocl_equivalence_tests AREA pocl LABEL pocl TIMEOUT 600 FIXTURE opencl
   SOURCES pocl/design_equivalence_test.cpp pocl/kernel_parameters_test.cpp
   LIBS threefold_runner)
-add_dependencies(pocl_equivalence_tests bundled_scene)
+threefold_gtest(pocl_scene_tests AREA pocl LABEL pocl TIMEOUT 900 FIXTURE opencl
+  SOURCES pocl/design_equivalence_test.cpp
+  LIBS threefold_runner)
+target_compile_definitions(pocl_scene_tests PRIVATE THREEFOLD_BUNDLED_SCENE)
+add_dependencies(pocl_scene_tests bundled_scene)
+# Discovered tests take one label; a ctest include file read after theirs adds "slow".
+set(slow_labels_file ${CMAKE_CURRENT_BINARY_DIR}/slow_labels.cmake)
+file(WRITE ${slow_labels_file} "")
+foreach(design simple hostpipes combined channels)
+  file(APPEND ${slow_labels_file}
+       "set_tests_properties(\"pocl/BundledScene/DesignEquivalence.GoldenAndPoclAreBitIdenticalAndMatchTheReference/${design}_scene\" PROPERTIES LABELS \"pocl;slow\")\n")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${slow_labels_file})
 
 # The command-line program itself, run as a user would.
 add_test(NAME cli/info_streams

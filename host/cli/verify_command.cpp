@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <unistd.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -92,6 +94,7 @@ void run_verify(VerifyArgs& args) {
 
   std::vector<Row> rows;
   bool all_identical = true;
+  const bool show_progress = isatty(STDERR_FILENO);
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
     const size_t first = rows.size();
@@ -99,7 +102,7 @@ void run_verify(VerifyArgs& args) {
       RunSpec spec = args.spec;
       spec.design = design;
       spec.target = target;
-      fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
+      if (show_progress) fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
       RunOutcome outcome = run_design(spec, recording.events);
       Row row{design, std::string(target_name(target)), outcome.execution_mode,
               std::move(outcome.run), ""};
@@ -116,7 +119,7 @@ void run_verify(VerifyArgs& args) {
       rows.push_back(std::move(row));
     }
   }
-  fmt::print(stderr, "{:40}\r", "");
+  if (show_progress) fmt::print(stderr, "{:40}\r", "");
 
   const auto& p = args.spec.config.params;
   fmt::print("threefold verify: {} input events ({}x{}, deadline {} us, B = {}, D = {})\n",

@@ -64,12 +64,16 @@ std::string param_name(const ::testing::TestParamInfo<Param>& info) {
 }
 
 const auto designs = ::testing::Values("simple", "hostpipes", "combined", "channels");
+// The bundled scene takes 25-50 s per design: its own binary, labelled slow as well as pocl.
+#ifdef THREEFOLD_BUNDLED_SCENE
+INSTANTIATE_TEST_SUITE_P(BundledScene, DesignEquivalence,
+                         ::testing::Combine(designs, ::testing::Values("scene")), param_name);
+#else
 INSTANTIATE_TEST_SUITE_P(SharedStreams, DesignEquivalence,
                          ::testing::Combine(designs,
                                             ::testing::Values("nstlogo", "moving_persons")),
                          param_name);
-INSTANTIATE_TEST_SUITE_P(BundledScene, DesignEquivalence,
-                         ::testing::Combine(designs, ::testing::Values("scene")), param_name);
+#endif
 
 }  // namespace
 }  // namespace threefold
