@@ -23,6 +23,17 @@ void add_read_options(CLI::App& command, ReadOptions& options) {
           "Sensor size WIDTHxHEIGHT; events outside it are bad records (default: from the file's "
           "header, else unchecked)")
       ->type_name("WxH");
+  command
+      .add_option_function<std::string>(
+          "--format",
+          [&options](const std::string& name) {
+            options.format = parse_stream_format(name);
+            if (!options.format)
+              throw CLI::ValidationError("--format", "expected dat, dat-legacy, evt2, evt3, text or csv");
+          },
+          "Read the input as this format instead of sniffing its content: dat, dat-legacy, evt2, "
+          "evt3, text, csv")
+      ->type_name("FORMAT");
   const std::map<std::string, DatLayoutChoice> layouts{{"auto", DatLayoutChoice::automatic},
                                                        {"cd", DatLayoutChoice::cd},
                                                        {"legacy", DatLayoutChoice::legacy}};

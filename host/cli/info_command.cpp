@@ -32,6 +32,7 @@ struct FileReport {
   bool stereo = false;
   uint64_t skipped = 0;
   uint64_t held_time_events = 0;
+  uint64_t trigger_words = 0, other_words = 0;
 };
 
 std::string sensor_line(const StreamHeader& header, const CameraStats& stats) {
@@ -139,13 +140,17 @@ void run_info(const InfoArgs& args) {
       report_bad_records(*reader);
       report.skipped += reader->bad_records().total();
       report.held_time_events += reader->held_time_events();
+      report.trigger_words += reader->trigger_words();
+      report.other_words += reader->other_words();
     }
     if (args.json) {
       nlohmann::json j{{"file", report.name},
                        {"format", std::string(stream_format_name(report.header.format))},
                        {"all", camera_json(report.stats.all)},
                        {"skipped_bad_records", report.skipped},
-                       {"held_time_events", report.held_time_events}};
+                       {"held_time_events", report.held_time_events},
+                       {"trigger_words", report.trigger_words},
+                       {"other_words", report.other_words}};
       if (report.header.width) j["sensor"] = {*report.header.width, *report.header.height};
       if (report.stereo) {
         j["left"] = camera_json(report.stats.per_camera[0]);

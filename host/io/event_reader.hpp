@@ -35,6 +35,10 @@ class EventReader {
   const BadRecordLog& bad_records() const { return bad_records_; }
   // Events whose time was held at the stream's newest time (EVT 3.0 TIME_LOW back-steps).
   uint64_t held_time_events() const { return held_time_events_; }
+  // RAW words that are not CD events: external triggers, and others (vendor extensions,
+  // continuations). Not decoded, but counted so that nothing is dropped unseen.
+  uint64_t trigger_words() const { return trigger_words_; }
+  uint64_t other_words() const { return other_words_; }
   const std::filesystem::path& path() const { return source_.path(); }
 
  protected:
@@ -55,6 +59,8 @@ class EventReader {
   StreamHeader header_;
   BadRecordLog bad_records_;
   uint64_t held_time_events_ = 0;
+  uint64_t trigger_words_ = 0;
+  uint64_t other_words_ = 0;
   uint32_t limit_x_ = ~0u, limit_y_ = ~0u;
 };
 

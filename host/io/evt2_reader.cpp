@@ -102,8 +102,6 @@ class Evt2Reader final : public EventReader {
   int64_t time_high_us_ = 0;
   int64_t wrap_base_us_ = 0;
   int64_t last_t_ = std::numeric_limits<int64_t>::min();
-  uint64_t trigger_words_ = 0;
-  uint64_t other_words_ = 0;
 };
 
 }  // namespace

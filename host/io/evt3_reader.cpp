@@ -162,8 +162,6 @@ class Evt3Reader final : public EventReader {
   int64_t wrap_base_us_ = 0;
   int64_t time_ = 0;
   int64_t last_t_ = std::numeric_limits<int64_t>::min();
-  uint64_t trigger_words_ = 0;
-  uint64_t other_words_ = 0;
 };
 
 }  // namespace

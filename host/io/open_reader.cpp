@@ -68,6 +68,7 @@ std::unique_ptr<EventReader> open_reader(const std::filesystem::path& path,
 
 std::unique_ptr<EventReader> open_reader(ByteSource source, const ReadOptions& options,
                                          std::optional<StreamFormat> forced_format) {
+  if (!forced_format) forced_format = options.format;
   if (source.peek(1).empty()) {
     throw StreamError(source.path(), FileLocation::byte(0), BadRecordKind::bad_header,
                       "empty file");

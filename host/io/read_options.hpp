@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "io/stream_format.hpp"
+
 namespace threefold {
 
 enum class DatLayoutChoice { automatic, cd, legacy };
@@ -11,6 +13,7 @@ enum class TimeUnit { seconds, milliseconds, microseconds, nanoseconds };
 
 struct ReadOptions {
   bool skip_bad = false;  // skip, count and report bad records instead of stopping
+  std::optional<StreamFormat> format;  // force a reader instead of sniffing the content
   std::optional<int> width;
   std::optional<int> height;
   DatLayoutChoice dat_layout = DatLayoutChoice::automatic;

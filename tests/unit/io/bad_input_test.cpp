@@ -102,6 +102,16 @@ TEST(BadInput, MissingHeaderOnBinaryDataIsRejected) {
   EXPECT_NE(message.find("byte 0: binary data without a '%' header"), std::string::npos) << message;
 }
 
+TEST(BadInput, FormatOptionForcesAReader) {
+  const auto path = test::write_file("events.bin", cd_dat({{10, 1, 2, 1}}));
+  ReadOptions options;
+  EXPECT_EQ(open_reader(path)->header().format, StreamFormat::dat_cd);
+  options.format = StreamFormat::evt2;
+  EXPECT_EQ(open_reader(path, options)->header().format, StreamFormat::evt2);
+  // DAT bytes read as EVT 2.0 are nonsense, and the reader says where.
+  EXPECT_NE(error_of(path, options).find("byte "), std::string::npos) << error_of(path, options);
+}
+
 TEST(BadInput, UnknownDatEventTypeIsRejected) {
   auto bytes = cd_dat({{10, 1, 2, 1}});
   bytes[cd_dat_header_bytes - 2] = 0x0C;

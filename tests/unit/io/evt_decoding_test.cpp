@@ -24,6 +24,7 @@ TEST(Evt2, TimeHighAndLowCombine) {
   ASSERT_EQ(events.size(), 2u);
   EXPECT_EQ(events[0], (Event{6405, 17, 33, 1, Camera::left}));
   EXPECT_EQ(events[1], (Event{6407, 639, 479, -1, Camera::left}));
+  EXPECT_EQ(reader->trigger_words(), 1u) << "the trigger is counted, not dropped unseen";
 }
 
 std::vector<uint8_t> evt3_header() {
