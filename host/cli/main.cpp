@@ -9,8 +9,9 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "threefold: an HLS-style cycle model and kernel verifier for event-camera stereo on FPGAs.\n"
-      "The same OpenCL kernel source is built as golden C++, as OpenCL (PoCL) and as a SystemC\n"
-      "model; subcommands read event streams, run designs and compare the builds."};
+      "The same OpenCL kernel source is built as golden C++ and as OpenCL (PoCL), and estimated\n"
+      "for a Stratix V from its LLVM IR (the SystemC cycle model is not built yet); subcommands\n"
+      "read event streams, simulate scenes, run designs, compare builds and estimate them."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "threefold 0.1.0");
   threefold::cli::add_info_command(app);

@@ -48,7 +48,7 @@ void add_sim_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sim",
       "Simulate a rectified stereo pair of event cameras looking at a textured square jumping\n"
-      "towards them (disparity ~14 -> 29 px at 320x240) in front of static bars and a textured\n"
+      "towards them (disparity ~14 -> 29 px at 320x240) in front of static bars and a plain\n"
       "background. Writes DIR/left.dat, DIR/right.dat and DIR/truth.txt, the ground-truth\n"
       "disparity of every event (d = f*b/Z). The same --seed gives byte-identical files.\n"
       "Examples:\n"
