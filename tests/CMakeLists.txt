@@ -52,6 +52,10 @@ threefold_gtest(model_estimator_tests AREA model LABEL model TIMEOUT 120
   SOURCES unit/model/estimator_test.cpp
   LIBS threefold_model threefold_designs)
 
+threefold_gtest(model_ir_tests AREA model LABEL model TIMEOUT 300
+  SOURCES model/ir_equivalence_test.cpp
+  LIBS threefold_runner)
+
 # No figure specific to a design in the estimator's code or data: it reads everything from the IR.
 add_test(NAME model/no_design_specific_figures
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_no_design_figures.cmake)
@@ -84,6 +88,13 @@ add_test(NAME cli/info_streams
                  -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/info_streams.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_info_golden.cmake)
 set_tests_properties(cli/info_streams PROPERTIES LABELS unit TIMEOUT 60)
+
+# `--targets LIST LEFT RIGHT`: the list must not swallow the inputs that follow it.
+add_test(NAME cli/verify_targets_then_inputs
+         COMMAND threefold verify --left-camera 1 --sensor 128x128 --design combined --targets golden,ir
+                 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
+set_tests_properties(cli/verify_targets_then_inputs PROPERTIES LABELS model TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "verdict: all builds bit-identical")
 
 add_subdirectory(bench)
 if(THREEFOLD_FUZZ)

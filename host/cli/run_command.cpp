@@ -77,7 +77,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"software", "simple", "hostpipes", "combined", "channels"}))
       ->default_str("software");
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
-      ->check(CLI::IsMember({"golden", "pocl"}))
+      ->check(CLI::IsMember({"golden", "pocl", "ir"}))
       ->default_str("golden");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");
   add_stereo_options(*cmd, args->spec.config.params);

@@ -1,8 +1,8 @@
 // threefold verify: every build of a design on the same streams; bit-identical or not, and where.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -81,7 +81,7 @@ void run_verify(VerifyArgs& args) {
   for (const auto& t : args.targets) {
     const auto target = parse_target(t);
     if (!target)
-      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl)");
+      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl, ir)");
     targets.push_back(*target);
   }
 
@@ -201,8 +201,19 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--design", args->design, "A design, or all")
       ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
       ->default_str("all");
-  cmd->add_option("--targets", args->targets, "Builds to compare, the first is the base")
-      ->delimiter(',')
+  // One comma-separated token, so that LEFT RIGHT after it stay positional.
+  cmd->add_option_function<std::string>(
+         "--targets",
+         [args](const std::string& list) {
+           args->targets.clear();
+           for (size_t start = 0; start <= list.size();) {
+             const size_t comma = std::min(list.find(',', start), list.size());
+             if (comma > start) args->targets.push_back(list.substr(start, comma - start));
+             start = comma + 1;
+           }
+         },
+         "Builds to compare, comma-separated, the first is the base: golden, pocl, ir")
+      ->type_name("LIST")
       ->default_str("golden,pocl");
   cmd->add_option("--truth", args->truth,
                   "Ground truth (t x y p camera d): compares match rates where a design differs "

@@ -4,14 +4,26 @@
 #include <stdexcept>
 
 #include "golden/golden_kernels.hpp"
+#include "model_ir/ir_kernels.hpp"
 
 namespace threefold {
 
-std::string_view target_name(Target target) { return target == Target::golden ? "golden" : "pocl"; }
+std::string_view target_name(Target target) {
+  switch (target) {
+    case Target::golden:
+      return "golden";
+    case Target::pocl:
+      return "pocl";
+    case Target::ir:
+      return "ir";
+  }
+  return "?";
+}
 
 std::optional<Target> parse_target(std::string_view name) {
   if (name == "golden") return Target::golden;
   if (name == "pocl") return Target::pocl;
+  if (name == "ir") return Target::ir;
   return std::nullopt;
 }
 
@@ -34,9 +46,18 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
   }
   const auto design = parse_design(spec.design);
   if (!design) throw std::invalid_argument("unknown design '" + spec.design + "'");
-  std::unique_ptr<DesignKernels> kernels =
-      spec.target == Target::golden ? make_golden_kernels(*design, spec.config)
-                                    : make_pocl_kernels(*design, spec.config, spec.pocl_mode);
+  std::unique_ptr<DesignKernels> kernels;
+  switch (spec.target) {
+    case Target::golden:
+      kernels = make_golden_kernels(*design, spec.config);
+      break;
+    case Target::pocl:
+      kernels = make_pocl_kernels(*design, spec.config, spec.pocl_mode);
+      break;
+    case Target::ir:
+      kernels = model::make_ir_kernels(*design, spec.config);
+      break;
+  }
   outcome.run = run_seed_design(*design, *kernels, events, params, spec.config.packet_events);
   outcome.execution_mode = kernels->execution_mode();
   outcome.channel_max_fill = kernels->channel_max_fill();

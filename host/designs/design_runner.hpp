@@ -8,7 +8,8 @@
 
 namespace threefold {
 
-enum class Target { golden, pocl };
+// ir: the model build's IR compiled natively, untimed (the cycle model's first step).
+enum class Target { golden, pocl, ir };
 std::string_view target_name(Target target);
 std::optional<Target> parse_target(std::string_view name);
 
