@@ -43,10 +43,8 @@ void run_convert(const ConvertArgs& args) {
     stereo.emplace(StereoSource::open_pair(args.left, args.right, args.read));
   } else {
     mono = open_reader(args.input, args.read);
-    if (mono->header().has_camera_column) {
-      mono.reset();
-      stereo.emplace(StereoSource::open_single(args.input, args.read));
-    }
+    if (mono->header().has_camera_column)
+      stereo.emplace(StereoSource::from_single(std::move(mono)));
   }
   const StreamHeader& in_header = stereo ? stereo->readers()[0]->header() : mono->header();
   const bool text_out = *format == StreamFormat::text;

@@ -206,7 +206,7 @@ void run_info(const InfoArgs& args) {
     auto reader = open_reader(path, args.read);
     FileReport report{path.string(), reader->header(), {}, reader->header().has_camera_column};
     if (report.stereo) {
-      auto source = StereoSource::open_single(path, args.read);
+      auto source = StereoSource::from_single(std::move(reader));
       accumulate(source, report, timeline);
       finish(report, source.readers());
     } else {

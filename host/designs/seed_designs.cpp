@@ -123,11 +123,9 @@ DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const
 
   // The host's stages: level production (unless the device did it) and disparity.
   HostStages host(params);
-  DisparityMatcher matcher(params);
-  DisparityEvent d;
   for (const PixelEvent& e : run.device_events) {
     if (design == Design::channels) {
-      if (matcher.push(e, d)) run.disparities.push_back(d);
+      host.push_level(e, run.disparities);
     } else {
       host.push(e, run.disparities);
     }

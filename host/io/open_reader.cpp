@@ -11,9 +11,6 @@ namespace {
 
 constexpr size_t sniff_bytes = 4096;
 
-// "--format dat-legacy" pins the layout; plain "dat" still decides from the header and records.
-bool forced_layout_matters(StreamFormat format) { return format == StreamFormat::dat_legacy; }
-
 std::string fmt_unsupported_evt(int major, int minor) {
   return "EVT " + std::to_string(major) + "." + std::to_string(minor) +
          " is not supported (threefold reads EVT 2.0 and EVT 3.0)";
@@ -43,9 +40,9 @@ std::unique_ptr<EventReader> make(StreamFormat format, ByteSource source,
   switch (format) {
     case StreamFormat::dat_cd:
     case StreamFormat::dat_legacy:
-      if (options.dat_layout == DatLayoutChoice::automatic && forced_layout_matters(format))
-        options.dat_layout = format == StreamFormat::dat_legacy ? DatLayoutChoice::legacy
-                                                                : DatLayoutChoice::automatic;
+      // "--format dat-legacy" pins the layout; plain "dat" still decides from header and records.
+      if (format == StreamFormat::dat_legacy && options.dat_layout == DatLayoutChoice::automatic)
+        options.dat_layout = DatLayoutChoice::legacy;
       return make_dat_reader(std::move(source), header, options);
     case StreamFormat::evt2:
       return make_evt2_reader(std::move(source), header, options);

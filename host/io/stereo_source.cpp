@@ -16,13 +16,17 @@ StereoSource StereoSource::open_pair(const std::filesystem::path& left,
 
 StereoSource StereoSource::open_single(const std::filesystem::path& path,
                                        const ReadOptions& options) {
-  StereoSource source;
-  source.readers_[0] = open_reader(path, options);
-  if (!source.readers_[0]->header().has_camera_column) {
-    throw StreamError(path, {}, BadRecordKind::wrong_column_count,
+  return from_single(open_reader(path, options));
+}
+
+StereoSource StereoSource::from_single(std::unique_ptr<EventReader> reader) {
+  if (!reader->header().has_camera_column) {
+    throw StreamError(reader->path(), {}, BadRecordKind::wrong_column_count,
                       "no camera column: give a left and a right file for stereo input");
   }
-  source.has_ground_truth_ = source.readers_[0]->header().has_ground_truth;
+  StereoSource source;
+  source.has_ground_truth_ = reader->header().has_ground_truth;
+  source.readers_[0] = std::move(reader);
   return source;
 }
 

@@ -16,6 +16,8 @@ class StereoSource {
                                 const std::filesystem::path& right, const ReadOptions& options);
   // Throws StreamError if the file has no camera column.
   static StereoSource open_single(const std::filesystem::path& path, const ReadOptions& options);
+  // The same from a reader already open (which must have a camera column).
+  static StereoSource from_single(std::unique_ptr<EventReader> reader);
   // One path: a camera-column file; two: left and right.
   static StereoSource open(const std::vector<std::filesystem::path>& paths,
                            const ReadOptions& options);

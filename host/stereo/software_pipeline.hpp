@@ -26,8 +26,12 @@ class HostStages {
       : levels_(params.width, params.height), matcher_(params) {}
 
   void push(const PixelEvent& aggregated, std::vector<DisparityEvent>& out) {
+    push_level(levels_.push(aggregated), out);
+  }
+  // For designs whose device produced the levels itself.
+  void push_level(const PixelEvent& level, std::vector<DisparityEvent>& out) {
     DisparityEvent d;
-    if (matcher_.push(levels_.push(aggregated), d)) out.push_back(d);
+    if (matcher_.push(level, d)) out.push_back(d);
   }
 
  private:
