@@ -100,3 +100,8 @@ add_subdirectory(bench)
 if(THREEFOLD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The cycle model's runtime on small kernels (SystemC; one process, many simulations).
+threefold_gtest(cycle_model_tests AREA model LABEL model TIMEOUT 300
+  SOURCES model/cycle_model_test.cpp
+  LIBS threefold_cycle threefold_designs)

@@ -26,7 +26,7 @@ UntimedChannels& channels() {
   return state;
 }
 
-Int4 read_channel(Channel* channel) {
+Int4 read_channel(Channel* channel, int /*site*/) {
   auto& queue = channels().queues[channel];
   if (queue.empty()) {
     if (channels().error.empty()) channels().error = "read of an empty channel in dataflow order";
@@ -37,14 +37,14 @@ Int4 read_channel(Channel* channel) {
   return value;
 }
 
-void write_channel(Channel* channel, Int4 value) { channels().queues[channel].push_back(value); }
+void write_channel(Channel* channel, Int4 value, int /*site*/) { channels().queues[channel].push_back(value); }
 
 class IrKernels final : public DesignKernels {
  public:
   IrKernels(Design design, const KernelConfig& config)
       : module_(NativeModule::load(std::string(design_name(design)), config.defines())),
         deadline_us_(int(config.params.deadline_us)) {
-    module_->function<void(Int4(*)(Channel*), void (*)(Channel*, Int4))>("tf_model_bind_runtime")(
+    module_->function<void(Int4 (*)(Channel*, int), void (*)(Channel*, Int4, int))>("tf_model_bind_runtime")(
         read_channel, write_channel);
   }
 

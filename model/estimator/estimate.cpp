@@ -1,4 +1,5 @@
 #include "estimator/estimate.hpp"
+#include "estimator/ir_queries.hpp"
 
 #include <fmt/format.h>
 #include <llvm/ADT/Triple.h>
@@ -22,10 +23,6 @@
 #include <tuple>
 
 namespace threefold::model {
-namespace {
-
-constexpr const char* channel_read_fn = "tf_model_channel_read";
-constexpr const char* channel_write_fn = "tf_model_channel_write";
 
 std::string location_of(const llvm::DebugLoc& loc) {
   if (!loc) return "?";
@@ -33,6 +30,8 @@ std::string location_of(const llvm::DebugLoc& loc) {
   return fmt::format("{}:{}", std::filesystem::path(scope->getFilename().str()).filename().string(),
                      loc.getLine());
 }
+
+namespace {
 
 int bits_of(llvm::Type* type, const llvm::DataLayout& layout) {
   if (type->isVoidTy() || type->isLabelTy()) return 0;
@@ -106,7 +105,8 @@ bool is_address_only(const llvm::Instruction& inst) {
   return true;
 }
 
-// The cost-table class of an instruction; "" for what costs nothing (branches, debug info).
+}  // namespace
+
 std::string op_class(const llvm::Instruction& inst) {
   if (auto access = memory_access(inst))
     return std::string(access->local ? "local_" : "global_") + (access->store ? "store" : "load");
@@ -178,6 +178,8 @@ std::string op_class(const llvm::Instruction& inst) {
       return "";
   }
 }
+
+namespace {
 
 int operation_bits(const llvm::Instruction& inst, const llvm::DataLayout& layout) {
   if (llvm::isa<llvm::CmpInst>(inst)) return bits_of(inst.getOperand(0)->getType(), layout);
@@ -326,7 +328,9 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
     }
   };
   // The straight-line code outside every loop.
-  add_pipeline_registers(schedule_level(own_blocks(nullptr, loops, f), a));
+  const LevelSchedule straight_line = schedule_level(own_blocks(nullptr, loops, f), a);
+  add_pipeline_registers(straight_line);
+  k.straight_line_latency_cycles = std::max(1, straight_line.latency);
 
   for (llvm::Loop* loop : loops.getLoopsInPreorder()) {
     const LevelSchedule s = schedule_level(own_blocks(loop, loops, f), a);

@@ -1,0 +1,524 @@
+#define SC_INCLUDE_DYNAMIC_PROCESSES
+#include "cycle/cycle_sim.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <systemc>
+
+#include "cycle/timing_table.hpp"
+#include "native/native_module.hpp"
+
+namespace threefold::model {
+
+struct CycleSimEvents {
+  sc_core::sc_event kernels_done;
+};
+
+namespace {
+
+CycleSim* active_sim = nullptr;
+
+Int4 read_trampoline(void* channel, int site) { return active_sim->kernel_read(channel, site); }
+void write_trampoline(void* channel, Int4 value, int site) {
+  active_sim->kernel_write(channel, value, site);
+}
+
+enum KernelState { idle = 0, running = 1, stalled_read = 2, stalled_write = 3 };
+
+constexpr size_t kernel_stack_bytes = size_t(8) << 20;
+
+}  // namespace
+
+uint64_t KernelStats::stalled_cycles() const {
+  uint64_t total = 0;
+  for (const auto& [channel, cycles] : stalled_cycles_by_channel) total += cycles;
+  return total;
+}
+
+struct CycleSim::Module {
+  std::shared_ptr<NativeModule> native;
+  std::vector<ChannelSite> sites;
+  uint64_t* cycles = nullptr;
+  uint64_t* bytes = nullptr;
+};
+
+struct CycleSim::Channel {
+  std::string name;
+  int depth = 0;
+  int index = 0;
+  bool host_pipe = false;
+  std::deque<FifoEntry> queue;
+  sc_core::sc_event changed;
+  std::set<std::string> writers, readers;
+  ChannelStats stats;
+  uint64_t last_change_cycle = 0;
+  int fill_signal = -1, writes_signal = -1;
+};
+
+struct CycleSim::Kernel {
+  std::string name;
+  Module* module = nullptr;
+  KernelStats stats;
+  bool live = false;
+  bool abort = false;
+  uint64_t origin_cycle = 0;
+  uint64_t invocation_busy = 0, invocation_bytes = 0;
+  Channel* blocked_on = nullptr;
+  bool blocked_write = false;
+  int blocked_site = -1;
+  int state_signal = -1, blocked_signal = -1, invocations_signal = -1;
+};
+
+CycleSim::CycleSim(CycleSimOptions options)
+    : options_(std::move(options)), events_(std::make_unique<CycleSimEvents>()) {
+  if (active_sim) throw std::logic_error("one cycle model simulation at a time");
+  active_sim = this;
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+}
+
+CycleSim::~CycleSim() {
+  if (active_sim == this) active_sim = nullptr;
+}
+
+void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
+  auto module = std::make_unique<Module>();
+  module->native = native;
+  module->cycles = static_cast<uint64_t*>(native->symbol(cycles_counter_symbol));
+  module->bytes = static_cast<uint64_t*>(native->symbol(global_bytes_counter_symbol));
+  const TimingTable table = read_timing_table(*native);
+  estimated_fmax_mhz_ = estimated_fmax_mhz_ == 0 ? table.fmax_mhz
+                                                 : std::min(estimated_fmax_mhz_, table.fmax_mhz);
+  module->sites = table.sites;
+
+  // The static check: one writer kernel and one reader kernel per channel.
+  std::map<std::string, std::map<std::string, std::set<std::string>>> ends;  // channel, op
+  std::map<std::string, bool> host_pipe;
+  for (const ChannelSite& s : module->sites) {
+    ends[s.channel][s.operation].insert(s.kernel + " at " + s.location);
+    host_pipe[s.channel] = s.host_pipe;
+  }
+  for (const auto& [channel, ops] : ends) {
+    for (const char* op : {"write", "read"}) {
+      std::set<std::string> kernels;
+      const auto found = ops.find(op);
+      if (found != ops.end())
+        for (const std::string& site : found->second) kernels.insert(site.substr(0, site.find(' ')));
+      const bool host_end = host_pipe[channel] && found == ops.end();
+      if (kernels.size() == 1 || host_end) continue;
+      std::vector<std::string> where;
+      if (found != ops.end()) where.assign(found->second.begin(), found->second.end());
+      throw std::runtime_error(fmt::format(
+          "{}: channel {} has {} {} kernel{}{}{}; a channel needs exactly one writer kernel and one "
+          "reader kernel",
+          native->path().filename().string(), channel, kernels.size(),
+          std::string(op) == "write" ? "writer" : "reader", kernels.size() == 1 ? "" : "s",
+          where.empty() ? "" : ": ", fmt::join(where, ", ")));
+    }
+  }
+  for (const KernelTiming& k : table.kernels) {
+    const std::string& name = k.name;
+    if (kernels_.count(name))
+      throw std::runtime_error(fmt::format("kernel {} is defined by two attached modules", name));
+    auto kernel = std::make_unique<Kernel>();
+    kernel->name = name;
+    kernel->stats.name = name;
+    kernel->module = module.get();
+    if (options_.record_waves) {
+      kernel->state_signal = waves_.add_signal("kernels." + name, "state", 2);
+      kernel->blocked_signal = waves_.add_signal("kernels." + name, "blocked_on_channel", 8);
+      kernel->invocations_signal = waves_.add_signal("kernels." + name, "invocations", 32);
+    }
+    kernels_[name] = std::move(kernel);
+  }
+  native->function<void(Int4 (*)(void*, int), void (*)(void*, Int4, int))>(
+      "tf_model_bind_runtime")(read_trampoline, write_trampoline);
+  modules_.push_back(std::move(module));
+  if (options_.clock_mhz <= 0) options_.clock_mhz = estimated_fmax_mhz_;
+  period_ps_ = uint64_t(std::llround(1e6 / options_.clock_mhz));
+}
+
+void CycleSim::declare_host_pipe(const void* address, const std::string& name, int depth,
+                                 bool host_writes) {
+  auto channel = std::make_unique<Channel>();
+  channel->name = name;
+  channel->depth = depth;
+  channel->host_pipe = true;
+  (host_writes ? channel->writers : channel->readers).insert("host");
+  channels_[address] = std::move(channel);
+}
+
+CycleSim::Channel& CycleSim::channel_at(const void* address, const Module* module, int site) {
+  auto& slot = channels_[address];
+  const bool fresh = !slot;
+  if (fresh) {
+    slot = std::make_unique<Channel>();
+    slot->depth = *static_cast<const int*>(address);
+  }
+  Channel& c = *slot;
+  if (c.name.empty() && module && site >= 0) c.name = module->sites[size_t(site)].channel;
+  if (c.name.empty()) c.name = fmt::format("channel@{}", address);
+  if (c.stats.name.empty()) {
+    if (const auto o = options_.depth_overrides.find(c.name); o != options_.depth_overrides.end())
+      c.depth = o->second;
+    if (c.depth < 1)
+      throw std::runtime_error(fmt::format("channel {}: depth {} (must be >= 1)", c.name, c.depth));
+    c.index = int(channels_.size());
+    c.stats.name = c.name;
+    c.stats.depth = c.depth;
+    c.stats.cycles_at_fill.assign(size_t(c.depth) + 1, 0);
+    c.last_change_cycle = started_ ? now_cycles() : 0;
+    for (const auto& m : modules_)
+      for (const ChannelSite& s : m->sites)
+        if (s.channel == c.name) (s.operation == "write" ? c.writers : c.readers).insert(s.kernel);
+    if (options_.record_waves) {
+      c.fill_signal = waves_.add_signal("channels." + c.name, "fill", 16);
+      c.writes_signal = waves_.add_signal("channels." + c.name, "writes", 32);
+    }
+  }
+  return c;
+}
+
+uint64_t CycleSim::now_cycles() const {
+  return (sc_core::sc_time_stamp().value() / period_ps_) - start_cycle_;
+}
+
+uint64_t CycleSim::cycles_since_start() const { return started_ ? now_cycles() : 0; }
+
+void CycleSim::wait_cycles(uint64_t cycles) {
+  if (cycles > 0) sc_core::wait(sc_core::sc_time(double(cycles * period_ps_), sc_core::SC_PS));
+}
+
+void CycleSim::set_state(Kernel& k, int state, const Channel* on) {
+  if (!options_.record_waves) return;
+  const uint64_t t = sc_core::sc_time_stamp().value();
+  waves_.change(k.state_signal, t, uint64_t(state));
+  waves_.change(k.blocked_signal, t, on ? uint64_t(on->index) : 0);
+}
+
+void CycleSim::record_fill(Channel& c) {
+  const size_t fill = c.queue.size();
+  c.stats.max_fill = std::max(c.stats.max_fill, int(fill));
+  if (options_.record_waves) {
+    const uint64_t t = sc_core::sc_time_stamp().value();
+    waves_.change(c.fill_signal, t, fill);
+    waves_.change(c.writes_signal, t, c.stats.writes);
+  }
+}
+
+void CycleSim::flush(Kernel& k) {
+  uint64_t pending = std::exchange(*k.module->cycles, 0);
+  k.invocation_bytes += std::exchange(*k.module->bytes, 0);
+  k.invocation_busy += pending;
+  if (options_.global_bytes_per_cycle > 0) {
+    const auto floor_cycles =
+        uint64_t(std::ceil(double(k.invocation_bytes) / options_.global_bytes_per_cycle));
+    if (floor_cycles > k.invocation_busy) {
+      pending += floor_cycles - k.invocation_busy;
+      k.invocation_busy = floor_cycles;
+    }
+  }
+  k.stats.busy_cycles += pending;
+  if (pending > 0) {
+    wait_cycles(pending);
+    current_ = &k;
+  }
+}
+
+void CycleSim::stall(Kernel& k, Channel& c, bool write, int site) {
+  k.blocked_on = &c;
+  k.blocked_write = write;
+  k.blocked_site = site;
+  set_state(k, write ? stalled_write : stalled_read, &c);
+  const uint64_t start = now_cycles();
+  sc_core::wait(c.changed);
+  current_ = &k;
+  k.stats.stalled_cycles_by_channel[c.name + (write ? " (write)" : " (read)")] +=
+      now_cycles() - start;
+  k.blocked_on = nullptr;
+  set_state(k, running);
+  if (k.abort) throw SimulationAborted{};
+}
+
+// The fill histogram counts, for each fill level, the cycles the FIFO spent at it; a change
+// first closes the interval at the old level.
+void CycleSim::close_interval(Channel& c) {
+  const uint64_t now = now_cycles();
+  c.stats.cycles_at_fill[c.queue.size()] += now - c.last_change_cycle;
+  c.last_change_cycle = now;
+}
+
+Int4 CycleSim::kernel_read(void* channel, int site) {
+  Kernel& k = *current_;
+  flush(k);
+  Channel& c = channel_at(channel, k.module, site);
+  for (;;) {
+    if (!c.queue.empty()) {
+      const uint64_t visible = c.queue.front().visible_cycle;
+      if (visible <= now_cycles()) break;
+      // Written this cycle: readable from the next one.
+      const uint64_t start = now_cycles();
+      wait_cycles(visible - start);
+      current_ = &k;
+      k.stats.stalled_cycles_by_channel[c.name + " (read)"] += visible - start;
+      continue;
+    }
+    stall(k, c, false, site);
+  }
+  close_interval(c);
+  const FifoEntry entry = c.queue.front();
+  c.queue.pop_front();
+  ++c.stats.reads;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+  k.origin_cycle = entry.origin_cycle;
+  return entry.value;
+}
+
+void CycleSim::kernel_write(void* channel, Int4 value, int site) {
+  Kernel& k = *current_;
+  flush(k);
+  Channel& c = channel_at(channel, k.module, site);
+  while (c.queue.size() >= size_t(c.depth)) stall(k, c, true, site);
+  close_interval(c);
+  c.queue.push_back({value, now_cycles() + 1, k.origin_cycle});
+  ++c.stats.writes;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+}
+
+void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  while (c.queue.size() >= size_t(c.depth)) {
+    host_blocked_ = true;
+    host_blocked_on_ = fmt::format("write of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
+    sc_core::wait(c.changed);
+    host_blocked_ = false;
+    if (aborting_) throw SimulationAborted{};
+  }
+  close_interval(c);
+  c.queue.push_back({value, now_cycles() + 1, origin_cycle});
+  ++c.stats.writes;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+}
+
+FifoEntry CycleSim::host_read(const void* channel) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  for (;;) {
+    if (!c.queue.empty()) {
+      const uint64_t visible = c.queue.front().visible_cycle;
+      if (visible <= now_cycles()) break;
+      wait_cycles(visible - now_cycles());
+      continue;
+    }
+    host_blocked_ = true;
+    host_blocked_on_ = fmt::format("read of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
+    sc_core::wait(c.changed);
+    host_blocked_ = false;
+    if (aborting_) throw SimulationAborted{};
+  }
+  close_interval(c);
+  const FifoEntry entry = c.queue.front();
+  c.queue.pop_front();
+  ++c.stats.reads;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+  return entry;
+}
+
+void CycleSim::launch(const std::string& name, std::function<void()> body, uint64_t origin_cycle) {
+  const auto found = kernels_.find(name);
+  if (found == kernels_.end())
+    throw std::runtime_error(fmt::format("no kernel {} in the attached modules", name));
+  Kernel& k = *found->second;
+  if (k.live) throw std::logic_error(fmt::format("kernel {} launched while running", name));
+  k.live = true;
+  k.abort = false;
+  k.origin_cycle = origin_cycle;
+  k.invocation_busy = k.invocation_bytes = 0;
+  ++running_invocations_;
+  sc_core::sc_spawn_options options;
+  options.set_stack_size(kernel_stack_bytes);
+  sc_core::sc_spawn(
+      [this, &k, body = std::move(body)] {
+        current_ = &k;
+        set_state(k, running);
+        try {
+          body();
+          flush(k);
+        } catch (const SimulationAborted&) {
+        }
+        set_state(k, idle);
+        k.live = false;
+        ++k.stats.invocations;
+        if (options_.record_waves)
+          waves_.change(k.invocations_signal, sc_core::sc_time_stamp().value(),
+                        k.stats.invocations);
+        --running_invocations_;
+        events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
+      },
+      sc_core::sc_gen_unique_name(name.c_str()), &options);
+}
+
+void CycleSim::wait_kernels() {
+  while (running_invocations_ > 0) {
+    host_blocked_ = true;
+    std::vector<std::string> live;
+    for (const auto& [name, k] : kernels_)
+      if (k->live) live.push_back(name);
+    host_blocked_on_ = fmt::format("completion of {}", fmt::join(live, ", "));
+    sc_core::wait(events_->kernels_done);
+    host_blocked_ = false;
+    if (aborting_) throw SimulationAborted{};
+  }
+}
+
+void CycleSim::wave_counter(const std::string& name, uint64_t value) {
+  if (!options_.record_waves) return;
+  auto [it, fresh] = counter_signals_.try_emplace(name, -1);
+  if (fresh) {
+    const size_t dot = name.rfind('.');
+    it->second = waves_.add_signal(dot == std::string::npos ? "host" : name.substr(0, dot),
+                                   name.substr(dot == std::string::npos ? 0 : dot + 1), 32);
+  }
+  waves_.change(it->second, sc_core::sc_time_stamp().value(), value);
+}
+
+void CycleSim::run(std::function<void()> host) {
+  if (period_ps_ == 0) throw std::logic_error("attach a module before running");
+  if (!started_) {
+    // SystemC's time goes on across simulations in one process; this one counts from here.
+    start_cycle_ = sc_core::sc_time_stamp().value() / period_ps_;
+    if (sc_core::sc_time_stamp().value() % period_ps_ != 0) ++start_cycle_;
+    started_ = true;
+  }
+  bool host_done = false;
+  std::exception_ptr host_error;
+  sc_core::sc_spawn_options options;
+  options.set_stack_size(kernel_stack_bytes);
+  sc_core::sc_spawn(
+      [&] {
+        // Start on a cycle boundary of this simulation's clock.
+        const uint64_t stamp = sc_core::sc_time_stamp().value();
+        const uint64_t boundary = (start_cycle_ + now_cycles()) * period_ps_;
+        if (boundary < stamp)
+          sc_core::wait(sc_core::sc_time(double(boundary + period_ps_ - stamp), sc_core::SC_PS));
+        try {
+          host();
+        } catch (const SimulationAborted&) {
+        } catch (...) {
+          host_error = std::current_exception();
+        }
+        host_done = true;
+      },
+      sc_core::sc_gen_unique_name("host"), &options);
+  sc_core::sc_start();
+  if (!host_done || running_invocations_ > 0) report_deadlock();
+  if (host_error) std::rethrow_exception(host_error);
+}
+
+std::string CycleSim::describe_site(const Kernel& k, int site) const {
+  if (site < 0 || size_t(site) >= k.module->sites.size()) return "?";
+  return k.module->sites[size_t(site)].location;
+}
+
+void CycleSim::report_deadlock() {
+  const uint64_t cycle = now_cycles();
+  std::vector<BlockedCall> blocked;
+  std::map<std::string, std::string> waits_for;  // waiter -> other end
+  for (const auto& [name, k] : kernels_) {
+    if (!k->live || !k->blocked_on) continue;
+    const Channel& c = *k->blocked_on;
+    BlockedCall b;
+    b.waiter = name;
+    b.operation = k->blocked_write ? "write" : "read";
+    b.channel = c.name;
+    b.fill = int(c.queue.size());
+    b.depth = c.depth;
+    b.location = describe_site(*k, k->blocked_site);
+    const auto& other = k->blocked_write ? c.readers : c.writers;
+    b.waits_for = other.empty() ? "nobody" : fmt::format("{}", fmt::join(other, ", "));
+    if (other.size() == 1) {
+      const auto o = kernels_.find(*other.begin());
+      b.waits_for_finished = o != kernels_.end() && !o->second->live;
+      waits_for[name] = *other.begin();
+    }
+    blocked.push_back(b);
+  }
+  std::string text = fmt::format("deadlock at cycle {} ({:.3f} us): every live kernel is blocked\n",
+                                 cycle, double(cycle) / options_.clock_mhz);
+  for (const BlockedCall& b : blocked)
+    text += fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n",
+                        b.waiter, b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
+                        b.waits_for_finished ? " (which has finished: is an end packet missing?)"
+                                             : "");
+  if (host_blocked_) {
+    text += fmt::format("  host waiting for {}\n", host_blocked_on_);
+    blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});
+  }
+  // The wait-for cycle, from the first blocked kernel that is on one.
+  for (const BlockedCall& start : blocked) {
+    std::vector<std::string> path{start.waiter};
+    std::set<std::string> seen{start.waiter};
+    for (auto next = waits_for.find(start.waiter); next != waits_for.end();
+         next = waits_for.find(next->second)) {
+      if (seen.count(next->second)) {
+        const auto from = std::find(path.begin(), path.end(), next->second);
+        std::vector<std::string> loop(from, path.end());
+        loop.push_back(next->second);
+        text += fmt::format("wait-for cycle: {}\n", fmt::join(loop, " -> "));
+        goto found;
+      }
+      path.push_back(next->second);
+      seen.insert(next->second);
+    }
+  }
+  text += "no wait-for cycle among the kernels: a blocked kernel waits for one that has finished\n";
+found:
+  // End the blocked processes by unwinding them, so the next simulation starts clean.
+  aborting_ = true;
+  for (auto& [name, k] : kernels_)
+    if (k->live) k->abort = true;
+  for (auto& [address, c] : channels_) c->changed.notify(sc_core::SC_ZERO_TIME);
+  events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
+  sc_core::sc_start();
+  aborting_ = false;
+  for (auto& [address, c] : channels_) c->queue.clear();
+  throw DeadlockError(text, blocked, cycle);
+}
+
+std::vector<std::string> CycleSim::leftover_warnings() const {
+  std::vector<std::string> warnings;
+  for (const auto& [address, c] : channels_)
+    if (!c->queue.empty())
+      warnings.push_back(fmt::format(
+          "channel {}: {} value{} left after every kernel finished (first: {}, {}, {}, {})",
+          c->name, c->queue.size(), c->queue.size() == 1 ? "" : "s", c->queue.front().value[0],
+          c->queue.front().value[1], c->queue.front().value[2], c->queue.front().value[3]));
+  return warnings;
+}
+
+std::vector<KernelStats> CycleSim::kernel_stats() const {
+  std::vector<KernelStats> stats;
+  for (const auto& [name, k] : kernels_) stats.push_back(k->stats);
+  return stats;
+}
+
+std::vector<ChannelStats> CycleSim::channel_stats() const {
+  std::vector<ChannelStats> stats;
+  const uint64_t now = cycles_since_start();
+  for (const auto& [address, c] : channels_) {
+    ChannelStats s = c->stats;
+    if (now > c->last_change_cycle) s.cycles_at_fill[c->queue.size()] += now - c->last_change_cycle;
+    stats.push_back(s);
+  }
+  std::sort(stats.begin(), stats.end(),
+            [](const ChannelStats& a, const ChannelStats& b) { return a.name < b.name; });
+  return stats;
+}
+
+}  // namespace threefold::model

@@ -1,0 +1,169 @@
+#pragma once
+// The cycle model's runtime (DESIGN 4.2, 4.3): kernels of timed native modules run as SystemC
+// threads, channels are bounded FIFOs, time is counted in kernel clock cycles.
+//
+// Timing rules (each one a documented constant of the model):
+// - A kernel runs ahead of SystemC time by the cycles its instrumented code counts and
+//   synchronises at every channel operation, at global-memory bandwidth limits and at its end.
+// - A channel write at cycle T into a FIFO with room completes at T; the value can be read from
+//   T + 1 (one cycle through the FIFO). A read of an empty FIFO, or a write to a full one, stalls
+//   the kernel until the other side moves; the stalled cycles are counted per channel.
+// - A kernel's global-memory traffic is limited to the board's bandwidth: its invocation takes at
+//   least bytes / (bytes per cycle) cycles.
+// - A kernel invocation starts at the cycle the host launches it (launch overhead is the host
+//   model's) and ends at its last counted cycle.
+// Not thread-safe: one simulation is active per process at a time (SystemC's kernel is global),
+// and one process may run many simulations one after another.
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cycle/instrument.hpp"
+#include "cycle/wave_recorder.hpp"
+
+namespace threefold::model {
+
+class NativeModule;
+
+typedef int Int4 __attribute__((vector_size(16)));
+
+struct FifoEntry {
+  Int4 value;
+  uint64_t visible_cycle;  // the first cycle a reader may take it
+  uint64_t origin_cycle;   // when the input this value derives from entered the device
+};
+
+struct ChannelStats {
+  std::string name;
+  int depth = 0;
+  uint64_t writes = 0, reads = 0;
+  int max_fill = 0;
+  std::vector<uint64_t> cycles_at_fill;  // index: fill level, 0 .. depth
+};
+
+struct KernelStats {
+  std::string name;
+  uint64_t invocations = 0;
+  uint64_t busy_cycles = 0;
+  std::map<std::string, uint64_t> stalled_cycles_by_channel;  // "ca2p (write)" -> cycles
+  uint64_t stalled_cycles() const;
+};
+
+// One blocked call in a deadlock report.
+struct BlockedCall {
+  std::string waiter;     // a kernel, or "host"
+  std::string operation;  // "read" / "write" / "completion of K"
+  std::string channel;
+  int fill = 0, depth = 0;
+  std::string location;  // kernel source file:line of the call
+  std::string waits_for;  // the kernel (or "host") at the other end
+  bool waits_for_finished = false;
+};
+
+class DeadlockError : public std::runtime_error {
+ public:
+  DeadlockError(std::string report, std::vector<BlockedCall> blocked, uint64_t cycle)
+      : std::runtime_error(std::move(report)), blocked_(std::move(blocked)), cycle_(cycle) {}
+  const std::vector<BlockedCall>& blocked() const { return blocked_; }
+  uint64_t cycle() const { return cycle_; }
+
+ private:
+  std::vector<BlockedCall> blocked_;
+  uint64_t cycle_;
+};
+
+// Thrown inside a deadlocked kernel's or the host's thread to end it.
+struct SimulationAborted {};
+
+struct CycleSimOptions {
+  double clock_mhz = 0;  // the kernel clock: the estimated fmax unless given
+  double global_bytes_per_cycle = 0;  // 0: unlimited
+  // Depth of every channel by name, overriding the declared one (depth search, --depth).
+  std::map<std::string, int> depth_overrides;
+  bool record_waves = false;
+};
+
+class CycleSim {
+ public:
+  explicit CycleSim(CycleSimOptions options);
+  ~CycleSim();
+  CycleSim(const CycleSim&) = delete;
+  CycleSim& operator=(const CycleSim&) = delete;
+
+  // Binds the module's channel calls to this simulation and reads its timing table (site
+  // numbers, fmax). Checks every channel has one writer kernel and one reader kernel.
+  void attach(const std::shared_ptr<NativeModule>& module);
+  double clock_mhz() const { return options_.clock_mhz; }
+  double estimated_fmax_mhz() const { return estimated_fmax_mhz_; }
+
+  // A host-side FIFO (a host pipe): the kernel sees `address` as its tf_channel*.
+  void declare_host_pipe(const void* address, const std::string& name, int depth,
+                         bool host_writes);
+
+  // --- From inside the simulation (the host's process) ---
+  // Starts an invocation of `kernel` (a kernel of an attached module) running `body`, which
+  // calls the native function. `origin_cycle` tags what it writes to channels.
+  void launch(const std::string& kernel, std::function<void()> body, uint64_t origin_cycle);
+  // Waits until every launched invocation has finished.
+  void wait_kernels();
+  void wait_cycles(uint64_t cycles);
+  uint64_t now_cycles() const;
+  void host_write(const void* channel, Int4 value, uint64_t origin_cycle);
+  FifoEntry host_read(const void* channel);
+
+  // Runs `host` as the host's SystemC process until nothing is left to do. Throws
+  // DeadlockError when every live process is blocked on a channel, after ending them.
+  void run(std::function<void()> host);
+
+  // Data left in channels after a run whose kernels all finished: one line each.
+  std::vector<std::string> leftover_warnings() const;
+
+  std::vector<KernelStats> kernel_stats() const;
+  std::vector<ChannelStats> channel_stats() const;
+  uint64_t cycles_since_start() const;  // cycles since this simulation's first run
+  const WaveRecorder& waves() const { return waves_; }
+  // Counters the host model adds to the waveform ("host.packets", ...).
+  void wave_counter(const std::string& name, uint64_t value);
+
+  // The runtime's entry points (called from the modules' shims).
+  Int4 kernel_read(void* channel, int site);
+  void kernel_write(void* channel, Int4 value, int site);
+
+ private:
+  struct Channel;
+  struct Kernel;
+  struct Module;
+  Channel& channel_at(const void* address, const Module* module, int site);
+  void flush(Kernel& k);
+  void stall(Kernel& k, Channel& c, bool write, int site);
+  void set_state(Kernel& k, int state, const Channel* on = nullptr);
+  void record_fill(Channel& c);
+  void close_interval(Channel& c);
+  std::string describe_site(const Kernel& k, int site) const;
+  [[noreturn]] void report_deadlock();
+
+  CycleSimOptions options_;
+  double estimated_fmax_mhz_ = 0;
+  uint64_t period_ps_ = 0;
+  uint64_t start_cycle_ = 0;
+  bool started_ = false;
+  bool aborting_ = false;
+  std::vector<std::unique_ptr<Module>> modules_;
+  std::map<std::string, std::unique_ptr<Kernel>> kernels_;
+  std::map<const void*, std::unique_ptr<Channel>> channels_;
+  Kernel* current_ = nullptr;
+  int running_invocations_ = 0;
+  bool host_blocked_ = false;
+  std::string host_blocked_on_;
+  std::unique_ptr<struct CycleSimEvents> events_;
+  WaveRecorder waves_;
+  std::map<std::string, int> counter_signals_;
+};
+
+}  // namespace threefold::model

@@ -1,0 +1,35 @@
+#pragma once
+// The timing table a timed module carries (cycle/instrument.hpp): what the estimator said about
+// each kernel's loops and where each channel call is.
+#include <string>
+#include <vector>
+
+#include "cycle/instrument.hpp"
+
+namespace threefold::model {
+
+class NativeModule;
+
+struct LoopTiming {
+  std::string location;
+  int ii = 1;
+  int latency_cycles = 0;
+};
+
+struct KernelTiming {
+  std::string name;
+  int straight_line_latency_cycles = 0;
+  std::vector<LoopTiming> loops;
+};
+
+struct TimingTable {
+  std::string design;
+  double fmax_mhz = 0;
+  std::vector<ChannelSite> sites;
+  std::vector<KernelTiming> kernels;
+  const KernelTiming& kernel(const std::string& name) const;
+};
+
+TimingTable read_timing_table(const NativeModule& module);
+
+}  // namespace threefold::model

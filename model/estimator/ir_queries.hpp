@@ -1,0 +1,22 @@
+#pragma once
+// Questions about kernel IR that the estimator and the cycle model's instrumentation both ask.
+#include <string>
+
+namespace llvm {
+class DebugLoc;
+class Instruction;
+}  // namespace llvm
+
+namespace threefold::model {
+
+inline constexpr const char* channel_read_fn = "tf_model_channel_read";
+inline constexpr const char* channel_write_fn = "tf_model_channel_write";
+
+// "file.cl:42" of an instruction's or loop's debug location, "?" without one.
+std::string location_of(const llvm::DebugLoc& loc);
+
+// The cost-table class of an instruction ("add", "local_load", "global_store",
+// "channel_read", ...); "" for what costs nothing (branches, debug info).
+std::string op_class(const llvm::Instruction& inst);
+
+}  // namespace threefold::model
