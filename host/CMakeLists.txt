@@ -78,5 +78,11 @@ target_include_directories(threefold_pocl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_pocl PUBLIC threefold_designs OpenCL::OpenCL PRIVATE threefold_warnings)
 
 # Every design on every build behind one call.
-add_library(threefold_runner STATIC designs/design_runner.cpp model_ir/ir_kernels.cpp)
-target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model PRIVATE threefold_warnings)
+add_library(threefold_runner STATIC
+  designs/design_runner.cpp
+  model_ir/ir_kernels.cpp
+  model_cycle/model_kernels.cpp
+  model_cycle/timing_report.cpp
+)
+target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle
+                      PRIVATE threefold_warnings)

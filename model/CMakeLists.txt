@@ -24,6 +24,7 @@ add_library(threefold_cycle STATIC
   cycle/cycle_sim.cpp
   cycle/timing_table.cpp
   cycle/depth_search.cpp
+  cycle/board_profile.cpp
   cycle/wave_recorder.cpp
 )
 target_include_directories(threefold_cycle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,26 @@
 #include "cli/cli_support.hpp"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include <map>
 
 namespace threefold::cli {
+
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& json) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+  out << json.dump(2) << "\n";
+}
+
+std::filesystem::path gtkw_path(const std::filesystem::path& waves) {
+  auto path = waves;
+  return path.replace_extension(".gtkw");
+}
 
 void add_read_options(CLI::App& command, ReadOptions& options) {
   command.add_flag("--skip-bad", options.skip_bad,

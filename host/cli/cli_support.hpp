@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "io/event_reader.hpp"
@@ -17,6 +19,13 @@ void add_read_options(CLI::App& command, ReadOptions& options);
 std::string with_commas(uint64_t value);
 // 12.3 Mev/s, 450.0 kev/s, 50 ev/s
 std::string format_rate(double events_per_s);
+
+inline constexpr int deadlock_exit_status = 4;
+
+// Writes `json` indented, creating the folder; throws with the path on failure.
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& json);
+// The GTKWave save file written beside a waveform: waves.vcd -> waves.gtkw.
+std::filesystem::path gtkw_path(const std::filesystem::path& waves);
 
 // Prints the skipped-record report of a reader to stderr when anything was skipped.
 void report_bad_records(const EventReader& reader);

@@ -3,15 +3,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cycle/cycle_sim.hpp"
 #include "io/stream_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "threefold: an HLS-style cycle model and kernel verifier for event-camera stereo on FPGAs.\n"
-      "The same OpenCL kernel source is built as golden C++ and as OpenCL (PoCL), and estimated\n"
-      "for a Stratix V from its LLVM IR (the SystemC cycle model is not built yet); subcommands\n"
-      "read event streams, simulate scenes, run designs, compare builds and estimate them."};
+      "The same OpenCL kernel source is built as golden C++, as OpenCL (PoCL), and from its LLVM\n"
+      "IR as a Stratix V estimate and a SystemC cycle model; subcommands read event streams,\n"
+      "simulate scenes, run designs, compare builds, estimate them and size their channels.\n"
+      "Exit status: 0 success, 1 error, 2 bad command line, 3 builds differ (verify), 4 the cycle\n"
+      "model deadlocked."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "threefold 0.1.0");
   threefold::cli::add_info_command(app);
@@ -35,6 +39,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const threefold::cli::ExitStatus& e) {
     return e.status;
+  } catch (const threefold::model::DeadlockError& e) {
+    fmt::print(stderr, "threefold: {}", e.what());
+    return threefold::cli::deadlock_exit_status;
   } catch (const threefold::StreamError& e) {
     fmt::print(stderr, "threefold: {}\n", e.what());
     return 1;

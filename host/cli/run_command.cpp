@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -15,6 +16,7 @@ struct RunArgs {
   std::vector<std::filesystem::path> inputs;
   std::string target = "golden";
   std::filesystem::path output;
+  std::filesystem::path timeline_csv, timing_json;
   RunSpec spec;
   ReadOptions read;
 };
@@ -52,6 +54,23 @@ void run(RunArgs& args) {
   fmt::print("  display rate       {} (disparity events per second of wall time)\n",
              format_rate(double(r.counts.disparity_events) / r.wall_s));
   fmt::print("  input rate         {}\n", format_rate(double(r.counts.input_events) / r.wall_s));
+  if (outcome.timing) {
+    const model::TimingReport& timing = *outcome.timing;
+    fmt::print("{}", model::format_timing_report(timing));
+    if (!args.timeline_csv.empty()) {
+      model::write_timeline_csv(args.timeline_csv, timing);
+      fmt::print("wrote {} (throughput timeline, {} us bins)\n", args.timeline_csv.string(),
+                 timing.timeline_bin_us);
+    }
+    if (!args.timing_json.empty()) {
+      write_json_file(args.timing_json, model::timing_report_json(timing));
+      fmt::print("wrote {}\n", args.timing_json.string());
+    }
+    if (!args.spec.model.waves.empty())
+      fmt::print("wrote {} and {} (open with: gtkwave -a {} {})\n",
+                 args.spec.model.waves.string(), gtkw_path(args.spec.model.waves).string(),
+                 gtkw_path(args.spec.model.waves).string(), args.spec.model.waves.string());
+  }
 }
 
 }  // namespace
@@ -62,11 +81,14 @@ void add_run_command(CLI::App& app) {
       "run",
       "Run a design over a stereo recording and write its disparity events (OUT.bin, OUT.csv).\n"
       "Designs: software (the CPU reference), and the seed's kernel designs simple, hostpipes,\n"
-      "combined, channels, built from kernels/stereo/<design>.cl as golden C++ or by PoCL.\n"
+      "combined, channels, built from kernels/stereo/<design>.cl as golden C++, by PoCL, or as the\n"
+      "cycle model (--target model: the same events plus a timing report; a deadlock exits 4).\n"
       "Input: LEFT RIGHT, or one file with a camera column.\n"
       "Examples:\n"
       "  threefold run --design software scene/left.dat scene/right.dat -o out/software\n"
       "  threefold run --design channels --target pocl scene/left.dat scene/right.dat\n"
+      "  threefold run --design channels --target model --waves waves/channels.vcd \\\n"
+      "      --timeline channels_timeline.csv scene/left.dat scene/right.dat\n"
       "  threefold run --design simple --unroll 40 --left-camera 1 --sensor 128x128 nstlogo.txt");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
       ->required()
@@ -77,11 +99,16 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"software", "simple", "hostpipes", "combined", "channels"}))
       ->default_str("software");
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
-      ->check(CLI::IsMember({"golden", "pocl", "ir"}))
+      ->check(CLI::IsMember({"golden", "pocl", "model", "ir"}))
       ->default_str("golden");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
+  add_model_options(*cmd, args->spec.model);
+  cmd->add_option("--timeline", args->timeline_csv,
+                  "Cycle model: write the throughput timeline (CSV: start_us, input_events, "
+                  "disparity_events, display_rate_ev_per_s)");
+  cmd->add_option("--timing-json", args->timing_json, "Cycle model: write the timing report as JSON");
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run(*args); });
 }

@@ -55,6 +55,46 @@ void add_kernel_options(CLI::App& command, RunSpec& spec) {
       ->default_str("auto");
 }
 
+void add_model_options(CLI::App& command, model::ModelOptions& model) {
+  command
+      .add_option("--board", model.board,
+                  "Cycle model: board/host profile, a name in model/data (board_NAME.json) or a "
+                  "path")
+      ->default_str(model.board);
+  command
+      .add_option("--board-set", model.board_overrides,
+                  "Cycle model: override a profile figure, e.g. pcie_latency_us=5 (repeatable)")
+      ->type_name("NAME=VALUE");
+  command
+      .add_option("--clock-mhz", model.clock_mhz,
+                  "Cycle model: kernel clock (default: the estimator's fmax)")
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--depth",
+          [&model](const std::vector<std::string>& items) {
+            for (const auto& item : items) {
+              const auto eq = item.find('=');
+              int depth = 0;
+              if (eq == std::string::npos || eq == 0 ||
+                  !CLI::detail::lexical_cast(item.substr(eq + 1), depth) || depth < 1)
+                throw CLI::ValidationError("--depth", "expected CHANNEL=N with N >= 1, got '" +
+                                                          item + "'");
+              model.depths[item.substr(0, eq)] = depth;
+            }
+          },
+          "Cycle model: run a channel at depth N instead of its declared depth (repeatable)")
+      ->type_name("CHANNEL=N");
+  command.add_option("--waves", model.waves,
+                     "Cycle model: write a VCD of channel fills, kernel states and counters, and a "
+                     "GTKWave save file (.gtkw) beside it");
+  command
+      .add_option("--timeline-bin-us", model.timeline_bin_us,
+                  "Cycle model: width of the throughput timeline's bins in modelled us")
+      ->default_val(model.timeline_bin_us)
+      ->check(CLI::PositiveNumber);
+}
+
 void adopt_sensor_size(const StereoRecording& recording, StereoParams& params) {
   params.width = recording.width;
   params.height = recording.height;

@@ -12,6 +12,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/stereo_options.hpp"
+#include "estimator/cost_model.hpp"
 #include "stereo/evaluation.hpp"
 
 namespace threefold::cli {
@@ -66,7 +67,37 @@ struct Row {
   std::string design, target, mode;
   DesignRun run;
   std::string difference;  // against the design's first target
+  std::optional<model::TimingReport> timing;
 };
+
+// The model's display rates beside the paper's Table 1, with the ratios to `simple`.
+void print_paper_comparison(const std::vector<Row>& rows) {
+  std::map<std::string, double> modelled;
+  for (const Row& row : rows)
+    if (row.timing) modelled[row.design] = row.timing->display_rate();
+  if (modelled.empty()) return;
+  std::ifstream in(model::model_data_dir() / "paper_table1.json");
+  const auto paper = nlohmann::json::parse(in).at("designs");
+  fmt::print("modelled display rate beside the paper's Table 1 (disparity events per second):\n");
+  fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", "design", "model", "/ simple", "paper",
+             "/ simple");
+  const double model_simple = modelled.count("simple") ? modelled["simple"] : 0;
+  const double paper_simple = paper.at("simple").at("display_rate_ev_per_s").get<double>();
+  for (const char* design : {"simple", "hostpipes", "combined", "channels"}) {
+    if (!modelled.count(design)) continue;
+    const bool in_paper = paper.contains(design);
+    const double p = in_paper ? paper.at(design).at("display_rate_ev_per_s").get<double>() : 0;
+    fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", design, format_rate(modelled[design]),
+               model_simple > 0 ? fmt::format("{:.2f}x", modelled[design] / model_simple) : "-",
+               in_paper ? format_rate(p) : "not run", in_paper ? fmt::format("{:.2f}x", p / paper_simple) : "-");
+  }
+  if (modelled.count("simple") && modelled.count("combined") && modelled.count("channels")) {
+    const bool order = modelled["simple"] < modelled["combined"] &&
+                       modelled["combined"] < modelled["channels"];
+    fmt::print("  order simple < combined < channels (the paper's): {}\n",
+               order ? "holds in the model" : "DOES NOT hold in the model");
+  }
+}
 
 void run_verify(VerifyArgs& args) {
   const auto recording = load_stereo_recording(args.inputs, args.read);
@@ -81,7 +112,7 @@ void run_verify(VerifyArgs& args) {
   for (const auto& t : args.targets) {
     const auto target = parse_target(t);
     if (!target)
-      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl, ir)");
+      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl, model, ir)");
     targets.push_back(*target);
   }
 
@@ -105,7 +136,7 @@ void run_verify(VerifyArgs& args) {
       if (show_progress) fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
       RunOutcome outcome = run_design(spec, recording.events);
       Row row{design, std::string(target_name(target)), outcome.execution_mode,
-              std::move(outcome.run), ""};
+              std::move(outcome.run), "", std::move(outcome.timing)};
       if (rows.size() > first) {
         const Row& base = rows[first];
         row.difference =
@@ -166,8 +197,11 @@ void run_verify(VerifyArgs& args) {
                     {"disparity_events", row.run.counts.disparity_events},
                     {"identical_to_first_target", row.difference.empty()},
                     {"first_difference", row.difference},
-                    {"identical_to_software_reference", same_as_reference}});
+                    {"identical_to_software_reference", same_as_reference},
+                    {"timing", row.timing ? model::timing_report_json(*row.timing)
+                                          : nlohmann::json(nullptr)}});
   }
+  print_paper_comparison(rows);
   fmt::print("builds:\n");
   for (const Row& row : rows)
     if (row.target != "golden") fmt::print("  {:<10} {:<7} {}\n", row.design, row.target, row.mode);
@@ -191,7 +225,9 @@ void add_verify_command(CLI::App& app) {
       "reference. Exit status 3 on any difference between builds (or a canonical-order design\n"
       "that differs from the reference).\n"
       "Examples:\n"
-      "  threefold verify --design all --targets golden,pocl scene/left.dat scene/right.dat\n"
+      "With the model among the targets, its modelled display rates are printed beside the\n"
+      "paper's Table 1.\n"
+      "  threefold verify --design all --targets golden,pocl,model scene/left.dat scene/right.dat\n"
       "  threefold verify --design channels --truth scene/truth.txt scene/left.dat "
       "scene/right.dat");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
@@ -222,6 +258,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--json", args->json, "Also write the table as JSON");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
+  add_model_options(*cmd, args->spec.model);
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run_verify(*args); });
 }

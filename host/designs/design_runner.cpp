@@ -14,6 +14,8 @@ std::string_view target_name(Target target) {
       return "golden";
     case Target::pocl:
       return "pocl";
+    case Target::model:
+      return "model";
     case Target::ir:
       return "ir";
   }
@@ -23,6 +25,7 @@ std::string_view target_name(Target target) {
 std::optional<Target> parse_target(std::string_view name) {
   if (name == "golden") return Target::golden;
   if (name == "pocl") return Target::pocl;
+  if (name == "model") return Target::model;
   if (name == "ir") return Target::ir;
   return std::nullopt;
 }
@@ -54,6 +57,9 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
     case Target::pocl:
       kernels = make_pocl_kernels(*design, spec.config, spec.pocl_mode);
       break;
+    case Target::model:
+      kernels = model::make_model_kernels(*design, spec.config, spec.model);
+      break;
     case Target::ir:
       kernels = model::make_ir_kernels(*design, spec.config);
       break;
@@ -61,6 +67,10 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
   outcome.run = run_seed_design(*design, *kernels, events, params, spec.config.packet_events);
   outcome.execution_mode = kernels->execution_mode();
   outcome.channel_max_fill = kernels->channel_max_fill();
+  if (auto* timed = dynamic_cast<model::ModelKernels*>(kernels.get())) {
+    outcome.timing = timed->report(events.size());
+    if (!spec.model.waves.empty()) timed->write_waves(spec.model.waves);
+  }
   return outcome;
 }
 

@@ -4,12 +4,14 @@
 #include <string>
 
 #include "designs/seed_designs.hpp"
+#include "model_cycle/model_kernels.hpp"
 #include "pocl/pocl_kernels.hpp"
 
 namespace threefold {
 
-// ir: the model build's IR compiled natively, untimed (the cycle model's first step).
-enum class Target { golden, pocl, ir };
+// model: the cycle model (timed IR in SystemC, host and board modelled); ir: the same IR
+// compiled natively and run untimed in dataflow order.
+enum class Target { golden, pocl, model, ir };
 std::string_view target_name(Target target);
 std::optional<Target> parse_target(std::string_view name);
 
@@ -18,14 +20,18 @@ struct RunSpec {
   Target target = Target::golden;
   KernelConfig config;
   PoclMode pocl_mode = PoclMode::automatic;
+  model::ModelOptions model;  // for Target::model
 };
 
 struct RunOutcome {
   DesignRun run;
   std::string execution_mode;
   std::map<std::string, int> channel_max_fill;
+  std::optional<model::TimingReport> timing;  // Target::model
 };
 
+// The software reference ignores the target. With Target::model and spec.model.waves set, the
+// waveform is written too. Throws model::DeadlockError when the model deadlocks.
 // The software reference ignores the target. Throws std::invalid_argument for unknown designs.
 RunOutcome run_design(const RunSpec& spec, std::span<const Event> events);
 

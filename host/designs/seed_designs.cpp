@@ -23,9 +23,17 @@ size_t output_ints(size_t input_events, const StereoParams& p) {
   return (input_events + size_t(NUM_SCR) * p.width * p.height + 1) * AGG_STRIDE;
 }
 
+void pack3(const Event& e, std::vector<int32_t>& into) {
+  into.push_back(int32_t(e.t_us));
+  into.push_back(PACK_XY(int32_t(e.x), int32_t(e.y)));
+  into.push_back(PACK_PC(int32_t(e.polarity), int32_t(e.camera)));
+}
+
+}  // namespace
+
 // Appends the events of an END_MARK-terminated 4-int buffer; `paper_layout`: (t, x, y, v) with
 // the camera given, else (t, xy, v, camera).
-void collect(std::span<const int32_t> out, bool paper_layout, Camera camera,
+void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
              std::vector<PixelEvent>& into) {
   for (size_t i = 0; i + AGG_STRIDE <= out.size(); i += AGG_STRIDE) {
     if (out[i] == END_MARK) return;
@@ -46,14 +54,6 @@ void collect(std::span<const int32_t> out, bool paper_layout, Camera camera,
   }
   throw std::runtime_error("kernel output has no END_MARK terminator");
 }
-
-void pack3(const Event& e, std::vector<int32_t>& into) {
-  into.push_back(int32_t(e.t_us));
-  into.push_back(PACK_XY(int32_t(e.x), int32_t(e.y)));
-  into.push_back(PACK_PC(int32_t(e.polarity), int32_t(e.camera)));
-}
-
-}  // namespace
 
 DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const Event> events,
                           const StereoParams& params, size_t packet_events) {
@@ -88,7 +88,7 @@ DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const
           const bool first = k == 0 && camera == Camera::left;
           kernels.simple_aggregate(input, int(camera), first, last, output);
           ++run.kernel_invocations;
-          collect(output, true, camera, run.device_events);
+          collect_device_events(output, true, camera, run.device_events);
         }
       }
       break;
@@ -106,7 +106,7 @@ DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const
           kernels.channels_run(input, k == 0, k + 1 == packets, output);
           run.kernel_invocations += 2;
         }
-        collect(output, false, Camera::left, run.device_events);
+        collect_device_events(output, false, Camera::left, run.device_events);
       }
       break;
     case Design::hostpipes:
@@ -117,7 +117,7 @@ DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const
       output.assign(output_ints(events.size(), params), 0);
       kernels.hostpipes_stream(input, output);
       run.kernel_invocations = 1;
-      collect(output, false, Camera::left, run.device_events);
+      collect_device_events(output, false, Camera::left, run.device_events);
       break;
   }
 

@@ -12,6 +12,10 @@
 #include "cycle/timing_table.hpp"
 #include "native/native_module.hpp"
 
+// libsystemc's main() refers to sc_main; threefold's programs have their own main and drive the
+// simulation through CycleSim::run, so this one is never called.
+extern "C" int sc_main(int, char**) { return 0; }
+
 namespace threefold::model {
 
 struct CycleSimEvents {
@@ -56,7 +60,7 @@ struct CycleSim::Channel {
   std::set<std::string> writers, readers;
   ChannelStats stats;
   uint64_t last_change_cycle = 0;
-  int fill_signal = -1, writes_signal = -1;
+  int fill_signal = -1;
 };
 
 struct CycleSim::Kernel {
@@ -176,7 +180,6 @@ CycleSim::Channel& CycleSim::channel_at(const void* address, const Module* modul
         if (s.channel == c.name) (s.operation == "write" ? c.writers : c.readers).insert(s.kernel);
     if (options_.record_waves) {
       c.fill_signal = waves_.add_signal("channels." + c.name, "fill", 16);
-      c.writes_signal = waves_.add_signal("channels." + c.name, "writes", 32);
     }
   }
   return c;
@@ -205,7 +208,6 @@ void CycleSim::record_fill(Channel& c) {
   if (options_.record_waves) {
     const uint64_t t = sc_core::sc_time_stamp().value();
     waves_.change(c.fill_signal, t, fill);
-    waves_.change(c.writes_signal, t, c.stats.writes);
   }
 }
 
@@ -377,6 +379,21 @@ void CycleSim::wait_kernels() {
   }
 }
 
+void CycleSim::spawn_host(std::function<void()> body) {
+  ++live_host_threads_;
+  sc_core::sc_spawn_options options;
+  options.set_stack_size(kernel_stack_bytes);
+  sc_core::sc_spawn(
+      [this, body = std::move(body)] {
+        try {
+          body();
+        } catch (const SimulationAborted&) {
+        }
+        --live_host_threads_;
+      },
+      sc_core::sc_gen_unique_name("host_thread"), &options);
+}
+
 void CycleSim::wave_counter(const std::string& name, uint64_t value) {
   if (!options_.record_waves) return;
   auto [it, fresh] = counter_signals_.try_emplace(name, -1);
@@ -417,7 +434,7 @@ void CycleSim::run(std::function<void()> host) {
       },
       sc_core::sc_gen_unique_name("host"), &options);
   sc_core::sc_start();
-  if (!host_done || running_invocations_ > 0) report_deadlock();
+  if (!host_done || running_invocations_ > 0 || live_host_threads_ > 0) report_deadlock();
   if (host_error) std::rethrow_exception(host_error);
 }
 

@@ -100,6 +100,7 @@ class CycleSim {
   // numbers, fmax). Checks every channel has one writer kernel and one reader kernel.
   void attach(const std::shared_ptr<NativeModule>& module);
   double clock_mhz() const { return options_.clock_mhz; }
+  void set_global_bytes_per_cycle(double bytes) { options_.global_bytes_per_cycle = bytes; }
   double estimated_fmax_mhz() const { return estimated_fmax_mhz_; }
 
   // A host-side FIFO (a host pipe): the kernel sees `address` as its tf_channel*.
@@ -112,6 +113,8 @@ class CycleSim {
   void launch(const std::string& kernel, std::function<void()> body, uint64_t origin_cycle);
   // Waits until every launched invocation has finished.
   void wait_kernels();
+  // Another host thread (e.g. the one feeding a host pipe while this one drains the other).
+  void spawn_host(std::function<void()> body);
   void wait_cycles(uint64_t cycles);
   uint64_t now_cycles() const;
   void host_write(const void* channel, Int4 value, uint64_t origin_cycle);
@@ -159,6 +162,7 @@ class CycleSim {
   std::map<const void*, std::unique_ptr<Channel>> channels_;
   Kernel* current_ = nullptr;
   int running_invocations_ = 0;
+  int live_host_threads_ = 0;
   bool host_blocked_ = false;
   std::string host_blocked_on_;
   std::unique_ptr<struct CycleSimEvents> events_;

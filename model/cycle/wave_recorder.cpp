@@ -91,4 +91,28 @@ void WaveRecorder::write_vcd(const std::filesystem::path& path, const std::strin
   }
 }
 
+void WaveRecorder::write_gtkw(const std::filesystem::path& path,
+                              const std::string& dumpfile) const {
+  std::unique_ptr<FILE, int (*)(FILE*)> out(std::fopen(path.c_str(), "w"), std::fclose);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+  FILE* f = out.get();
+  fmt::print(f, "[*] threefold cycle model\n[dumpfile] \"{}\"\n[timestart] 0\n[size] 1600 900\n",
+             dumpfile);
+  fmt::print(f, "[sst_width] 260\n[signals_width] 320\n[sst_expanded] 1\n");
+  auto full_name = [](const Signal& s) {
+    return fmt::format("model.{}.{}{}", s.scope, s.name,
+                       s.width_bits > 1 ? fmt::format("[{}:0]", s.width_bits - 1) : "");
+  };
+  // Comment traces (@200) label the groups; @24 shows values in decimal.
+  const std::pair<const char*, const char*> groups[] = {
+      {"kernels.", "kernels: state 0 idle, 1 running, 2 stalled on a read, 3 stalled on a write"},
+      {"channels.", "channels: fill level"},
+      {"host", "host: counters"}};
+  for (const auto& [prefix, title] : groups) {
+    fmt::print(f, "@200\n-{}\n@24\n", title);
+    for (const Signal& s : signals_)
+      if (s.scope.rfind(prefix, 0) == 0) fmt::print(f, "{}\n", full_name(s));
+  }
+}
+
 }  // namespace threefold::model

@@ -16,6 +16,9 @@ class WaveRecorder {
   void change(int signal, uint64_t time_ps, uint64_t value);
   // Writes every recorded change in time order; the timescale is 1 ps.
   void write_vcd(const std::filesystem::path& path, const std::string& comment) const;
+  // A GTKWave save file for that VCD: kernels' states first, then channel fills, then counters.
+  // `dumpfile`: the VCD's path as the save file should name it (relative to the save file).
+  void write_gtkw(const std::filesystem::path& path, const std::string& dumpfile) const;
   size_t changes() const { return changes_.size(); }
 
  private:

@@ -38,6 +38,40 @@ void BM_SoftwareReference(benchmark::State& state) {
 }
 BENCHMARK(BM_SoftwareReference)->Unit(benchmark::kMillisecond);
 
+// The host's own work in the seed's designs, per event the device hands back: level production
+// and disparity (simple, combined, hostpipes), or disparity alone (channels). These are the
+// figures of model/data/board_de5net.json's host_*_ns_per_event.
+void host_stages(benchmark::State& state, bool levels_on_device) {
+  const auto& recording = scene();
+  StereoParams params;
+  params.width = recording.width;
+  params.height = recording.height;
+  static const std::vector<PixelEvent> aggregated = [&] {
+    std::vector<PixelEvent> events;
+    std::vector<DisparityEvent> out;
+    SoftwarePipeline pipeline(params);
+    pipeline.record_aggregated(&events);
+    pipeline.push(recording.events, out);
+    pipeline.finish(out);
+    return events;
+  }();
+  uint64_t events = 0;
+  std::vector<DisparityEvent> out;
+  for (auto _ : state) {
+    out.clear();
+    HostStages host(params);
+    for (const PixelEvent& e : aggregated)
+      levels_on_device ? host.push_level(e, out) : host.push(e, out);
+    events += aggregated.size();
+  }
+  state.counters["s_per_event"] = benchmark::Counter(
+      double(events), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_HostLevelAndDisparity(benchmark::State& state) { host_stages(state, false); }
+void BM_HostDisparityOnly(benchmark::State& state) { host_stages(state, true); }
+BENCHMARK(BM_HostLevelAndDisparity)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HostDisparityOnly)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace threefold
 

@@ -12,8 +12,6 @@
 #include "native/native_module.hpp"
 #include "support/test_files.hpp"
 
-int sc_main(int, char**) { return 0; }  // libsystemc's main needs one; gtest_main runs the tests
-
 namespace threefold::model {
 namespace {
 
