@@ -39,6 +39,7 @@ add_executable(threefold
   cli/main.cpp
   cli/cli_support.cpp
   cli/convert_command.cpp
+  cli/depths_command.cpp
   cli/devices_command.cpp
   cli/estimate_command.cpp
   cli/eval_command.cpp

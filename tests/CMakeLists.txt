@@ -101,6 +101,17 @@ if(THREEFOLD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The cycle model against golden on the shared recordings, then (slow) on the bundled scene.
+threefold_gtest(model_equivalence_tests AREA model LABEL model TIMEOUT 600
+  SOURCES model/model_equivalence_test.cpp
+  LIBS threefold_runner)
+target_compile_definitions(model_equivalence_tests PRIVATE MODEL_RECORDINGS="nstlogo","moving_persons")
+threefold_gtest(model_scene_tests AREA model_scene LABEL slow TIMEOUT 900
+  SOURCES model/model_equivalence_test.cpp
+  LIBS threefold_runner)
+target_compile_definitions(model_scene_tests PRIVATE MODEL_RECORDINGS="scene")
+add_dependencies(model_scene_tests bundled_scene)
+
 # The cycle model's runtime on small kernels (SystemC; one process, many simulations).
 threefold_gtest(cycle_model_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/cycle_model_test.cpp

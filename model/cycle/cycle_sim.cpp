@@ -174,7 +174,7 @@ CycleSim::Channel& CycleSim::channel_at(const void* address, const Module* modul
     c.stats.name = c.name;
     c.stats.depth = c.depth;
     c.stats.cycles_at_fill.assign(size_t(c.depth) + 1, 0);
-    c.last_change_cycle = started_ ? now_cycles() : 0;
+    c.last_change_cycle = 0;  // a channel holds nothing from the start until first used
     for (const auto& m : modules_)
       for (const ChannelSite& s : m->sites)
         if (s.channel == c.name) (s.operation == "write" ? c.writers : c.readers).insert(s.kernel);

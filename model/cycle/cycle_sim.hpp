@@ -51,7 +51,7 @@ struct KernelStats {
   std::string name;
   uint64_t invocations = 0;
   uint64_t busy_cycles = 0;
-  std::map<std::string, uint64_t> stalled_cycles_by_channel;  // "ca2p (write)" -> cycles
+  std::map<std::string, uint64_t> stalled_cycles_by_channel;  // "link (write)" -> cycles
   uint64_t stalled_cycles() const;
 };
 

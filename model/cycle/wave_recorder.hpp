@@ -11,7 +11,7 @@ namespace threefold::model {
 
 class WaveRecorder {
  public:
-  // `scope`: a dotted path ("channels", "kernels.combinedAggregator"); returns the signal's id.
+  // `scope`: a dotted path ("channels", "kernels.producer"); returns the signal's id.
   int add_signal(const std::string& scope, const std::string& name, int width_bits);
   void change(int signal, uint64_t time_ps, uint64_t value);
   // Writes every recorded change in time order; the timescale is 1 ps.

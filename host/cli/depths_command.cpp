@@ -1,0 +1,128 @@
+// threefold depths: per channel of a design, the smallest depth that runs a recording without
+// deadlock in the cycle model, and the smallest that reaches 99% of the unbounded throughput.
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/stereo_options.hpp"
+#include "cycle/depth_search.hpp"
+
+namespace threefold::cli {
+namespace {
+
+struct DepthsArgs {
+  std::vector<std::filesystem::path> inputs;
+  RunSpec spec;
+  ReadOptions read;
+  int max_depth = 1024;
+  double fraction = 0.99;
+  size_t limit_events = 0;
+  std::filesystem::path json;
+};
+
+void run_depths(DepthsArgs& args) {
+  auto recording = load_stereo_recording(args.inputs, args.read);
+  adopt_sensor_size(recording, args.spec.config.params);
+  if (args.limit_events > 0 && recording.events.size() > args.limit_events)
+    recording.events.resize(args.limit_events);
+  args.spec.target = Target::model;
+  args.spec.model.waves.clear();
+
+  // The channels, and their declared depths, from one run as declared.
+  const RunOutcome declared = run_design(args.spec, recording.events);
+  std::map<std::string, int> depths;
+  for (const auto& c : declared.timing->channels) depths[c.name] = c.depth;
+  fmt::print("threefold depths: design {}, {} input events, {} channel{}\n", args.spec.design,
+             with_commas(recording.events.size()), depths.size(), depths.size() == 1 ? "" : "s");
+  if (depths.empty()) {
+    fmt::print("  the design has no channels\n");
+    return;
+  }
+  fmt::print("  as declared: {} cycles ({:.3f} ms modelled)\n", declared.timing->total_cycles,
+             declared.timing->modelled_s() * 1e3);
+  const bool progress = isatty(STDERR_FILENO);
+  int trial_number = 0;
+  const model::DepthTrial trial = [&](const std::map<std::string, int>& trial_depths) {
+    RunSpec spec = args.spec;
+    spec.model.depths = trial_depths;
+    if (progress) {
+      std::string shown;
+      for (const auto& [name, depth] : trial_depths) shown += fmt::format(" {}={}", name, depth);
+      fmt::print(stderr, "trial {}:{}        \r", ++trial_number, shown);
+    }
+    try {
+      return std::optional<uint64_t>(run_design(spec, recording.events).timing->total_cycles);
+    } catch (const model::DeadlockError&) {
+      return std::optional<uint64_t>();
+    }
+  };
+  const auto found = model::search_depths(trial, depths, args.max_depth, args.fraction);
+  if (progress) fmt::print(stderr, "{:60}\r", "");
+  fmt::print("  {:<12} {:>9} {:>16} {:>20} {:>16} {:>7}\n", "channel", "declared",
+             "deadlock-free at", fmt::format("{:.0f}% throughput at", args.fraction * 100),
+             fmt::format("cycles at {}", args.max_depth), "trials");
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& c : found) {
+    auto show = [&](const std::optional<int>& d) {
+      return d ? std::to_string(*d) : fmt::format("> {}", args.max_depth);
+    };
+    fmt::print("  {:<12} {:>9} {:>16} {:>20} {:>16} {:>7}\n", c.channel, c.declared_depth,
+               show(c.deadlock_free_depth), show(c.throughput_depth), c.unbounded_cycles,
+               c.trials);
+    json.push_back({{"channel", c.channel},
+                    {"declared_depth", c.declared_depth},
+                    {"deadlock_free_depth", c.deadlock_free_depth ? nlohmann::json(*c.deadlock_free_depth) : nullptr},
+                    {"throughput_depth", c.throughput_depth ? nlohmann::json(*c.throughput_depth) : nullptr},
+                    {"throughput_fraction", args.fraction},
+                    {"unbounded_cycles", c.unbounded_cycles},
+                    {"max_depth", args.max_depth}});
+  }
+  if (!args.json.empty()) {
+    write_json_file(args.json, json);
+    fmt::print("wrote {}\n", args.json.string());
+  }
+}
+
+}  // namespace
+
+void add_depths_command(CLI::App& app) {
+  auto args = std::make_shared<DepthsArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "depths",
+      "Size a design's channels in the cycle model over a recording: per channel (the others at\n"
+      "their declared depths), the smallest depth that runs without deadlock and the smallest\n"
+      "that reaches 99% of the throughput at --max-depth (taken as unbounded). Binary search:\n"
+      "about 2 log2(max-depth) model runs per channel; --limit-events shortens each.\n"
+      "Examples:\n"
+      "  threefold depths --design channels scene/left.dat scene/right.dat\n"
+      "  threefold depths --design hostpipes --limit-events 20000 --max-depth 256 "
+      "scene/left.dat scene/right.dat");
+  cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
+      ->required()
+      ->expected(1, 2)
+      ->check(CLI::ExistingFile);
+  args->spec.design = "channels";
+  cmd->add_option("--design", args->spec.design, "Design whose channels to size")
+      ->check(CLI::IsMember({"simple", "hostpipes", "combined", "channels"}))
+      ->default_str("channels");
+  cmd->add_option("--max-depth", args->max_depth, "Largest depth tried, taken as unbounded")
+      ->default_val(args->max_depth)
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--fraction", args->fraction, "Throughput fraction of the unbounded depth")
+      ->default_val(args->fraction)
+      ->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--limit-events", args->limit_events, "Use only the first N input events");
+  cmd->add_option("--json", args->json, "Also write the depths as JSON");
+  add_stereo_options(*cmd, args->spec.config.params);
+  add_kernel_options(*cmd, args->spec);
+  add_model_options(*cmd, args->spec.model);
+  add_read_options(*cmd, args->read);
+  cmd->callback([args] { run_depths(*args); });
+}
+
+}  // namespace threefold::cli
