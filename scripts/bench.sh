@@ -20,3 +20,13 @@ for design in simple hostpipes combined channels; do
     printf "%-10s %-7s %14s %14s   %s\n" "$design" "$target" "$input" "$display" "$mode"
   done
 done
+echo
+echo "== cycle model against golden, channels design, bundled scene (wall time of one run each)"
+wall_ms() { sed -n 's/^  wall time *\([0-9.]*\) ms/\1/p' <<<"$1"; }
+golden_out=$("$build_dir/threefold" run --design channels --target golden "$scene/left.dat" "$scene/right.dat")
+model_out=$("$build_dir/threefold" run --design channels --target model "$scene/left.dat" "$scene/right.dat")
+golden_ms=$(wall_ms "$golden_out")
+model_ms=$(wall_ms "$model_out")
+ratio=$(awk -v m="$model_ms" -v g="$golden_ms" 'BEGIN { printf "%.2f", m / g }')
+echo "golden ${golden_ms} ms, model ${model_ms} ms: the model takes ${ratio}x golden's time (target <= 3x)"
+awk -v r="$ratio" 'BEGIN { exit !(r <= 3) }' || { echo "bench: the model is more than 3x slower than golden"; exit 1; }

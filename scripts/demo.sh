@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled default input (the simulated scene the build generates in
-# BUILD/scene): the software reference and its evaluation against ground truth.
+# BUILD/scene): the software reference and its evaluation against ground truth, the three-way
+# verify (golden, PoCL, cycle model) of the seed's designs, their estimates, the cycle model's
+# timing report of each, and the waveform of the channels design.
 set -euo pipefail
 build_dir=${1:-build}
 tf="$build_dir/threefold"
@@ -17,8 +19,19 @@ echo
 echo "== accuracy against the simulator's ground truth: threefold eval"
 "$tf" eval "$out/software.bin" "$scene/truth.txt"
 echo
-echo "== the seed's kernel designs: golden C++ and PoCL builds of the same kernel files, and the reference"
-"$tf" verify --design all --targets golden,pocl --truth "$scene/truth.txt" "$scene/left.dat" "$scene/right.dat"
+echo "== the seed's kernel designs on three builds of the same kernel files (golden C++, PoCL, cycle model)"
+"$tf" verify --design all --targets golden,pocl,model --truth "$scene/truth.txt" \
+  --json "$out/verify.json" "$scene/left.dat" "$scene/right.dat"
 echo
 echo "== Stratix V estimates of every design (threefold estimate; model/data holds the figures and their sources)"
 "$tf" estimate --design all --brief
+echo
+echo "== the cycle model's timing report of every design (threefold run --target model)"
+for design in simple hostpipes combined; do
+  "$tf" run --design "$design" --target model --timeline "$out/${design}_timeline.csv" \
+    "$scene/left.dat" "$scene/right.dat" | sed -n '/^timing/,$p'
+  echo
+done
+"$tf" run --design channels --target model --timeline "$out/channels_timeline.csv" \
+  --timing-json "$out/channels_timing.json" --waves waveforms/channels.fst \
+  "$scene/left.dat" "$scene/right.dat" | sed -n '/^timing/,$p'

@@ -7,7 +7,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-15 llvm-15-dev libclang-15-dev
-  libsystemc-dev verilator yosys
+  libsystemc-dev verilator yosys gtkwave
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers clinfo
 )
 

@@ -45,7 +45,8 @@ void add_read_options(CLI::App& command, ReadOptions& options) {
           [&options](const std::string& name) {
             options.format = parse_stream_format(name);
             if (!options.format)
-              throw CLI::ValidationError("--format", "expected dat, dat-legacy, evt2, evt3, text or csv");
+              throw CLI::ValidationError("--format",
+                                         "expected dat, dat-legacy, evt2, evt3, text or csv");
           },
           "Read the input as this format instead of sniffing its content: dat, dat-legacy, evt2, "
           "evt3, text, csv")

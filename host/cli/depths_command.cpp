@@ -72,15 +72,16 @@ void run_depths(DepthsArgs& args) {
       return d ? std::to_string(*d) : fmt::format("> {}", args.max_depth);
     };
     fmt::print("  {:<12} {:>9} {:>16} {:>20} {:>16} {:>7}\n", c.channel, c.declared_depth,
-               show(c.deadlock_free_depth), show(c.throughput_depth), c.unbounded_cycles,
-               c.trials);
-    json.push_back({{"channel", c.channel},
-                    {"declared_depth", c.declared_depth},
-                    {"deadlock_free_depth", c.deadlock_free_depth ? nlohmann::json(*c.deadlock_free_depth) : nullptr},
-                    {"throughput_depth", c.throughput_depth ? nlohmann::json(*c.throughput_depth) : nullptr},
-                    {"throughput_fraction", args.fraction},
-                    {"unbounded_cycles", c.unbounded_cycles},
-                    {"max_depth", args.max_depth}});
+               show(c.deadlock_free_depth), show(c.throughput_depth), c.unbounded_cycles, c.trials);
+    json.push_back(
+        {{"channel", c.channel},
+         {"declared_depth", c.declared_depth},
+         {"deadlock_free_depth",
+          c.deadlock_free_depth ? nlohmann::json(*c.deadlock_free_depth) : nullptr},
+         {"throughput_depth", c.throughput_depth ? nlohmann::json(*c.throughput_depth) : nullptr},
+         {"throughput_fraction", args.fraction},
+         {"unbounded_cycles", c.unbounded_cycles},
+         {"max_depth", args.max_depth}});
   }
   if (!args.json.empty()) {
     write_json_file(args.json, json);

@@ -67,8 +67,8 @@ void run(RunArgs& args) {
       fmt::print("wrote {}\n", args.timing_json.string());
     }
     if (!args.spec.model.waves.empty())
-      fmt::print("wrote {} and {} (open with: gtkwave -a {} {})\n",
-                 args.spec.model.waves.string(), gtkw_path(args.spec.model.waves).string(),
+      fmt::print("wrote {} and {} (open with: gtkwave -a {} {})\n", args.spec.model.waves.string(),
+                 gtkw_path(args.spec.model.waves).string(),
                  gtkw_path(args.spec.model.waves).string(), args.spec.model.waves.string());
   }
 }
@@ -81,7 +81,8 @@ void add_run_command(CLI::App& app) {
       "run",
       "Run a design over a stereo recording and write its disparity events (OUT.bin, OUT.csv).\n"
       "Designs: software (the CPU reference), and the seed's kernel designs simple, hostpipes,\n"
-      "combined, channels, built from kernels/stereo/<design>.cl as golden C++, by PoCL, or as the\n"
+      "combined, channels, built from kernels/stereo/<design>.cl as golden C++, by PoCL, or as "
+      "the\n"
       "cycle model (--target model: the same events plus a timing report; a deadlock exits 4).\n"
       "Input: LEFT RIGHT, or one file with a camera column.\n"
       "Examples:\n"
@@ -108,7 +109,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--timeline", args->timeline_csv,
                   "Cycle model: write the throughput timeline (CSV: start_us, input_events, "
                   "disparity_events, display_rate_ev_per_s)");
-  cmd->add_option("--timing-json", args->timing_json, "Cycle model: write the timing report as JSON");
+  cmd->add_option("--timing-json", args->timing_json,
+                  "Cycle model: write the timing report as JSON");
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run(*args); });
 }

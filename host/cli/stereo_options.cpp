@@ -78,16 +78,17 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
               int depth = 0;
               if (eq == std::string::npos || eq == 0 ||
                   !CLI::detail::lexical_cast(item.substr(eq + 1), depth) || depth < 1)
-                throw CLI::ValidationError("--depth", "expected CHANNEL=N with N >= 1, got '" +
-                                                          item + "'");
+                throw CLI::ValidationError("--depth",
+                                           "expected CHANNEL=N with N >= 1, got '" + item + "'");
               model.depths[item.substr(0, eq)] = depth;
             }
           },
           "Cycle model: run a channel at depth N instead of its declared depth (repeatable)")
       ->type_name("CHANNEL=N");
   command.add_option("--waves", model.waves,
-                     "Cycle model: write a VCD of channel fills, kernel states and counters, and a "
-                     "GTKWave save file (.gtkw) beside it");
+                     "Cycle model: write a waveform (.vcd, or .fst through GTKWave's vcd2fst) of "
+                     "channel fills, kernel states and counters, and a GTKWave save file (.gtkw) "
+                     "beside it");
   command
       .add_option("--timeline-bin-us", model.timeline_bin_us,
                   "Cycle model: width of the throughput timeline's bins in modelled us")

@@ -89,11 +89,12 @@ void print_paper_comparison(const std::vector<Row>& rows) {
     const double p = in_paper ? paper.at(design).at("display_rate_ev_per_s").get<double>() : 0;
     fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", design, format_rate(modelled[design]),
                model_simple > 0 ? fmt::format("{:.2f}x", modelled[design] / model_simple) : "-",
-               in_paper ? format_rate(p) : "not run", in_paper ? fmt::format("{:.2f}x", p / paper_simple) : "-");
+               in_paper ? format_rate(p) : "not run",
+               in_paper ? fmt::format("{:.2f}x", p / paper_simple) : "-");
   }
   if (modelled.count("simple") && modelled.count("combined") && modelled.count("channels")) {
-    const bool order = modelled["simple"] < modelled["combined"] &&
-                       modelled["combined"] < modelled["channels"];
+    const bool order =
+        modelled["simple"] < modelled["combined"] && modelled["combined"] < modelled["channels"];
     fmt::print("  order simple < combined < channels (the paper's): {}\n",
                order ? "holds in the model" : "DOES NOT hold in the model");
   }
@@ -112,7 +113,8 @@ void run_verify(VerifyArgs& args) {
   for (const auto& t : args.targets) {
     const auto target = parse_target(t);
     if (!target)
-      throw CLI::ValidationError("--targets", "unknown target '" + t + "' (golden, pocl, model, ir)");
+      throw CLI::ValidationError("--targets",
+                                 "unknown target '" + t + "' (golden, pocl, model, ir)");
     targets.push_back(*target);
   }
 
@@ -135,8 +137,9 @@ void run_verify(VerifyArgs& args) {
       spec.target = target;
       if (show_progress) fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
       RunOutcome outcome = run_design(spec, recording.events);
-      Row row{design, std::string(target_name(target)), outcome.execution_mode,
-              std::move(outcome.run), "", std::move(outcome.timing)};
+      Row row{
+          design, std::string(target_name(target)), outcome.execution_mode, std::move(outcome.run),
+          "",     std::move(outcome.timing)};
       if (rows.size() > first) {
         const Row& base = rows[first];
         row.difference =

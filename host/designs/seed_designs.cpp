@@ -34,7 +34,7 @@ void pack3(const Event& e, std::vector<int32_t>& into) {
 // Appends the events of an END_MARK-terminated 4-int buffer; `paper_layout`: (t, x, y, v) with
 // the camera given, else (t, xy, v, camera).
 void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
-             std::vector<PixelEvent>& into) {
+                           std::vector<PixelEvent>& into) {
   for (size_t i = 0; i + AGG_STRIDE <= out.size(); i += AGG_STRIDE) {
     if (out[i] == END_MARK) return;
     PixelEvent e;

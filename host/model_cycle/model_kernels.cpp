@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
@@ -47,9 +48,8 @@ class SeedModelKernels final : public ModelKernels {
              [&] {
                module_->function<void(const int*, int, int, int*, int, int, int)>(
                    "polarityAggregatorOpenCLBlock")(events.data(),
-                                                    int(events.size() / EVENT_STRIDE),
-                                                    deadline_us_, out.data(), scr, initialize,
-                                                    flush);
+                                                    int(events.size() / EVENT_STRIDE), deadline_us_,
+                                                    out.data(), scr, initialize, flush);
              }}},
            out, true, scr == CAMERA_LEFT ? Camera::left : Camera::right);
   }
@@ -174,9 +174,23 @@ class SeedModelKernels final : public ModelKernels {
 
   void write_waves(const std::filesystem::path& path) const override {
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    sim_.waves().write_vcd(
-        path, fmt::format("threefold cycle model: design {}, {:.1f} MHz", design_name(design_),
-                          sim_.clock_mhz()));
+    const std::string comment = fmt::format("threefold cycle model: design {}, {:.1f} MHz",
+                                            design_name(design_), sim_.clock_mhz());
+    if (path.extension() == ".fst") {
+      // GTKWave's own converter (Debian's gtkwave package) turns the VCD into FST.
+      auto vcd = path;
+      vcd.replace_extension(".tmp.vcd");
+      sim_.waves().write_vcd(vcd, comment);
+      const std::string command =
+          fmt::format("vcd2fst -v '{}' -f '{}' > /dev/null 2>&1", vcd.string(), path.string());
+      const int status = std::system(command.c_str());
+      std::filesystem::remove(vcd);
+      if (status != 0)
+        throw std::runtime_error(
+            fmt::format("{}: vcd2fst failed (is gtkwave installed?)", path.string()));
+    } else {
+      sim_.waves().write_vcd(path, comment);
+    }
     auto save = path;
     sim_.waves().write_gtkw(save.replace_extension(".gtkw"), path.filename().string());
   }
@@ -251,8 +265,8 @@ class SeedModelKernels final : public ModelKernels {
               std::span<int32_t> out, bool paper_layout, Camera camera) {
     sim_.run([&] {
       const uint64_t origin = sim_.now_cycles();
-      count_input(origin, input.size() / (design_ == Design::simple ? EVENT_STRIDE
-                                                                     : PACKED_EVENT_STRIDE));
+      count_input(origin,
+                  input.size() / (design_ == Design::simple ? EVENT_STRIDE : PACKED_EVENT_STRIDE));
       charge(pcie_cycles(input.size_bytes()), "PCIe to the board");
       uint64_t first_launch = 0;
       for (const Launch& l : launches) {

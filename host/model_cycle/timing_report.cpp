@@ -49,14 +49,16 @@ std::string format_timing_report(const TimingReport& r) {
                    r.display_rate() / 1e3);
   s += fmt::format("  input rate         {:.1f} kev/s\n",
                    r.total_cycles ? double(r.input_events) / r.modelled_s() / 1e3 : 0.0);
-  s += fmt::format("  kernel-only rate   {:.1f} kev/s (input events per second of kernel activity, "
-                   "{:.3f} ms)\n",
-                   r.kernel_event_rate() / 1e3, r.seconds(r.kernel_active_cycles) * 1e3);
+  s += fmt::format(
+      "  kernel-only rate   {:.1f} kev/s (input events per second of kernel activity, "
+      "{:.3f} ms)\n",
+      r.kernel_event_rate() / 1e3, r.seconds(r.kernel_active_cycles) * 1e3);
   if (r.latency_max_cycles)
-    s += fmt::format("  latency            p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us (input "
-                     "event to disparity event)\n",
-                     r.seconds(*r.latency_p50_cycles) * 1e6, r.seconds(*r.latency_p99_cycles) * 1e6,
-                     r.seconds(*r.latency_max_cycles) * 1e6);
+    s += fmt::format(
+        "  latency            p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us (input "
+        "event to disparity event)\n",
+        r.seconds(*r.latency_p50_cycles) * 1e6, r.seconds(*r.latency_p99_cycles) * 1e6,
+        r.seconds(*r.latency_max_cycles) * 1e6);
   s += "  host time\n";
   for (const auto& [what, cycles] : r.host_cycles)
     s += fmt::format("    {:<24} {:>10.3f} ms  {:>6}\n", what, r.seconds(cycles) * 1e3,
@@ -70,12 +72,12 @@ std::string format_timing_report(const TimingReport& r) {
                      k.busy_cycles, percent(k.busy_cycles, r.total_cycles),
                      percent(stalled, r.total_cycles), percent(idle, r.total_cycles));
     for (const auto& [channel, cycles] : k.stalled_cycles_by_channel)
-      if (cycles > 0)
-        s += fmt::format("      stalled on {:<18} {:>12} cycles\n", channel, cycles);
+      if (cycles > 0) s += fmt::format("      stalled on {:<18} {:>12} cycles\n", channel, cycles);
   }
   for (const ChannelStats& c : r.channels)
-    s += fmt::format("  channel {:<12} depth {:>4}  writes {:>9}  max fill {:>4}/{}  time at fill: {}\n",
-                     c.name, c.depth, c.writes, c.max_fill, c.depth, histogram(c, r.total_cycles));
+    s += fmt::format(
+        "  channel {:<12} depth {:>4}  writes {:>9}  max fill {:>4}/{}  time at fill: {}\n", c.name,
+        c.depth, c.writes, c.max_fill, c.depth, histogram(c, r.total_cycles));
   for (const std::string& w : r.warnings) s += "  warning: " + w + "\n";
   return s;
 }

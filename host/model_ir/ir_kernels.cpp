@@ -37,15 +37,17 @@ Int4 read_channel(Channel* channel, int /*site*/) {
   return value;
 }
 
-void write_channel(Channel* channel, Int4 value, int /*site*/) { channels().queues[channel].push_back(value); }
+void write_channel(Channel* channel, Int4 value, int /*site*/) {
+  channels().queues[channel].push_back(value);
+}
 
 class IrKernels final : public DesignKernels {
  public:
   IrKernels(Design design, const KernelConfig& config)
       : module_(NativeModule::load(std::string(design_name(design)), config.defines())),
         deadline_us_(int(config.params.deadline_us)) {
-    module_->function<void(Int4 (*)(Channel*, int), void (*)(Channel*, Int4, int))>("tf_model_bind_runtime")(
-        read_channel, write_channel);
+    module_->function<void(Int4(*)(Channel*, int), void (*)(Channel*, Int4, int))>(
+        "tf_model_bind_runtime")(read_channel, write_channel);
   }
 
   void simple_aggregate(std::span<const int32_t> events, int scr, bool initialize, bool flush,

@@ -39,10 +39,11 @@ void BoardProfile::override_with(const std::string& assignment) {
 
 BoardProfile BoardProfile::load(const std::string& name_or_path) {
   const bool path = name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".json");
-  const std::filesystem::path file =
-      path ? std::filesystem::path(name_or_path) : model_data_dir() / ("board_" + name_or_path + ".json");
+  const std::filesystem::path file = path ? std::filesystem::path(name_or_path)
+                                          : model_data_dir() / ("board_" + name_or_path + ".json");
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the board profile", file.string()));
+  if (!in)
+    throw std::runtime_error(fmt::format("{}: cannot read the board profile", file.string()));
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <utility>
 #include <systemc>
+#include <utility>
 
 #include "cycle/timing_table.hpp"
 #include "native/native_module.hpp"
@@ -94,8 +94,8 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
   module->cycles = static_cast<uint64_t*>(native->symbol(cycles_counter_symbol));
   module->bytes = static_cast<uint64_t*>(native->symbol(global_bytes_counter_symbol));
   const TimingTable table = read_timing_table(*native);
-  estimated_fmax_mhz_ = estimated_fmax_mhz_ == 0 ? table.fmax_mhz
-                                                 : std::min(estimated_fmax_mhz_, table.fmax_mhz);
+  estimated_fmax_mhz_ =
+      estimated_fmax_mhz_ == 0 ? table.fmax_mhz : std::min(estimated_fmax_mhz_, table.fmax_mhz);
   module->sites = table.sites;
 
   // The static check: one writer kernel and one reader kernel per channel.
@@ -110,13 +110,15 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
       std::set<std::string> kernels;
       const auto found = ops.find(op);
       if (found != ops.end())
-        for (const std::string& site : found->second) kernels.insert(site.substr(0, site.find(' ')));
+        for (const std::string& site : found->second)
+          kernels.insert(site.substr(0, site.find(' ')));
       const bool host_end = host_pipe[channel] && found == ops.end();
       if (kernels.size() == 1 || host_end) continue;
       std::vector<std::string> where;
       if (found != ops.end()) where.assign(found->second.begin(), found->second.end());
       throw std::runtime_error(fmt::format(
-          "{}: channel {} has {} {} kernel{}{}{}; a channel needs exactly one writer kernel and one "
+          "{}: channel {} has {} {} kernel{}{}{}; a channel needs exactly one writer kernel and "
+          "one "
           "reader kernel",
           native->path().filename().string(), channel, kernels.size(),
           std::string(op) == "write" ? "writer" : "reader", kernels.size() == 1 ? "" : "s",
@@ -138,8 +140,8 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
     }
     kernels_[name] = std::move(kernel);
   }
-  native->function<void(Int4 (*)(void*, int), void (*)(void*, Int4, int))>(
-      "tf_model_bind_runtime")(read_trampoline, write_trampoline);
+  native->function<void(Int4(*)(void*, int), void (*)(void*, Int4, int))>("tf_model_bind_runtime")(
+      read_trampoline, write_trampoline);
   modules_.push_back(std::move(module));
   if (options_.clock_mhz <= 0) options_.clock_mhz = estimated_fmax_mhz_;
   period_ps_ = uint64_t(std::llround(1e6 / options_.clock_mhz));
@@ -296,7 +298,8 @@ void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle
   Channel& c = channel_at(channel, nullptr, -1);
   while (c.queue.size() >= size_t(c.depth)) {
     host_blocked_ = true;
-    host_blocked_on_ = fmt::format("write of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
+    host_blocked_on_ =
+        fmt::format("write of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
     sc_core::wait(c.changed);
     host_blocked_ = false;
     if (aborting_) throw SimulationAborted{};
@@ -469,10 +472,10 @@ void CycleSim::report_deadlock() {
   std::string text = fmt::format("deadlock at cycle {} ({:.3f} us): every live kernel is blocked\n",
                                  cycle, double(cycle) / options_.clock_mhz);
   for (const BlockedCall& b : blocked)
-    text += fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n",
-                        b.waiter, b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
-                        b.waits_for_finished ? " (which has finished: is an end packet missing?)"
-                                             : "");
+    text +=
+        fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n", b.waiter,
+                    b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
+                    b.waits_for_finished ? " (which has finished: is an end packet missing?)" : "");
   if (host_blocked_) {
     text += fmt::format("  host waiting for {}\n", host_blocked_on_);
     blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});

@@ -61,7 +61,7 @@ struct BlockedCall {
   std::string operation;  // "read" / "write" / "completion of K"
   std::string channel;
   int fill = 0, depth = 0;
-  std::string location;  // kernel source file:line of the call
+  std::string location;   // kernel source file:line of the call
   std::string waits_for;  // the kernel (or "host") at the other end
   bool waits_for_finished = false;
 };
@@ -82,7 +82,7 @@ class DeadlockError : public std::runtime_error {
 struct SimulationAborted {};
 
 struct CycleSimOptions {
-  double clock_mhz = 0;  // the kernel clock: the estimated fmax unless given
+  double clock_mhz = 0;               // the kernel clock: the estimated fmax unless given
   double global_bytes_per_cycle = 0;  // 0: unlimited
   // Depth of every channel by name, overriding the declared one (depth search, --depth).
   std::map<std::string, int> depth_overrides;
@@ -104,8 +104,7 @@ class CycleSim {
   double estimated_fmax_mhz() const { return estimated_fmax_mhz_; }
 
   // A host-side FIFO (a host pipe): the kernel sees `address` as its tf_channel*.
-  void declare_host_pipe(const void* address, const std::string& name, int depth,
-                         bool host_writes);
+  void declare_host_pipe(const void* address, const std::string& name, int depth, bool host_writes);
 
   // --- From inside the simulation (the host's process) ---
   // Starts an invocation of `kernel` (a kernel of an attached module) running `body`, which

@@ -25,7 +25,7 @@ inline constexpr const char* channel_write_at_fn = "tf_model_channel_write_at";
 
 struct ChannelSite {
   std::string kernel, channel, operation, location;  // operation: "read" or "write"
-  bool host_pipe = false;                             // a kernel argument: the host is the other end
+  bool host_pipe = false;                            // a kernel argument: the host is the other end
 };
 
 // Instruments `module` (SPIR, after the HLS transforms, before retargeting) in place and embeds

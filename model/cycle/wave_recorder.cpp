@@ -60,8 +60,7 @@ void WaveRecorder::write_vcd(const std::filesystem::path& path, const std::strin
       start = dot + 1;
     }
     size_t common = 0;
-    while (common < open.size() && common < parts.size() && open[common] == parts[common])
-      ++common;
+    while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
     for (size_t k = open.size(); k > common; --k) fmt::print(f, "$upscope $end\n");
     for (size_t k = common; k < parts.size(); ++k)
       fmt::print(f, "$scope module {} $end\n", parts[k]);
@@ -77,8 +76,7 @@ void WaveRecorder::write_vcd(const std::filesystem::path& path, const std::strin
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const Change& a, const Change& b) { return a.time_ps < b.time_ps; });
   fmt::print(f, "#0\n$dumpvars\n");
-  for (size_t i = 0; i < signals_.size(); ++i)
-    fmt::print(f, "b0 {}\n", vcd_id(int(i)));
+  for (size_t i = 0; i < signals_.size(); ++i) fmt::print(f, "b0 {}\n", vcd_id(int(i)));
   fmt::print(f, "$end\n");
   uint64_t time = 0;
   for (const Change& c : sorted) {

@@ -53,7 +53,7 @@ struct ChannelEstimate {
 
 struct KernelEstimate {
   std::string name;
-  std::vector<LoopEstimate> loops;  // in the preorder of llvm::LoopInfo::getLoopsInPreorder()
+  std::vector<LoopEstimate> loops;       // in the preorder of llvm::LoopInfo::getLoopsInPreorder()
   int straight_line_latency_cycles = 1;  // the code outside every loop, scheduled ASAP
   std::vector<MemoryEstimate> memories;
   std::map<std::string, Resources> by_source;  // operators, pipeline registers, ...

@@ -82,9 +82,8 @@ std::shared_ptr<NativeModule> NativeModule::load_source(
   for (const auto& [name, value] : defines) text += fmt::format(" -D{}={}", name, value);
   uint64_t seed = 1469598103934665603ull;
   for (unsigned char c : text) seed = (seed ^ c) * 1099511628211ull;
-  const std::string key =
-      fmt::format("model-{}-{}-{:016x}", source.stem().string(), timed ? "timed" : "untimed",
-                  kernel_sources_hash(seed));
+  const std::string key = fmt::format("model-{}-{}-{:016x}", source.stem().string(),
+                                      timed ? "timed" : "untimed", kernel_sources_hash(seed));
   if (auto existing = loaded[key].lock()) return existing;
 
   const auto dir = threefold_cache_dir() / "model";

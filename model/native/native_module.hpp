@@ -19,9 +19,9 @@ class NativeModule {
                                             const std::map<std::string, std::string>& defines,
                                             NativeBuild build = NativeBuild::untimed);
   // Any kernel file (tests, users' own kernels).
-  static std::shared_ptr<NativeModule> load_source(const std::filesystem::path& source,
-                                                   const std::map<std::string, std::string>& defines,
-                                                   NativeBuild build);
+  static std::shared_ptr<NativeModule> load_source(
+      const std::filesystem::path& source, const std::map<std::string, std::string>& defines,
+      NativeBuild build);
   ~NativeModule();
   void* symbol(const char* name) const;
   template <typename Fn>

@@ -64,8 +64,8 @@ void host_stages(benchmark::State& state, bool levels_on_device) {
       levels_on_device ? host.push_level(e, out) : host.push(e, out);
     events += aggregated.size();
   }
-  state.counters["s_per_event"] = benchmark::Counter(
-      double(events), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_event"] =
+      benchmark::Counter(double(events), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 void BM_HostLevelAndDisparity(benchmark::State& state) { host_stages(state, false); }
 void BM_HostDisparityOnly(benchmark::State& state) { host_stages(state, true); }

@@ -66,8 +66,8 @@ TEST_P(CountedLoop, TakesNTimesIIPlusLatencyPlusTheStraightLineLatency) {
   std::vector<int> out(size_t(std::max(n, 1)));
   uint64_t end_cycle = 0;
   sim.run([&] {
-    sim.launch("countedLoop",
-               [&] { module->function<void(int*, int)>("countedLoop")(out.data(), n); }, 0);
+    sim.launch(
+        "countedLoop", [&] { module->function<void(int*, int)>("countedLoop")(out.data(), n); }, 0);
     sim.wait_kernels();
     end_cycle = sim.now_cycles();
   });
@@ -114,8 +114,10 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
   sim.attach(module);
   int result = 0;
   sim.run([&] {
-    sim.launch("producer", [&] { module->function<void(int)>("producer")(n); }, 0);
-    sim.launch("consumer", [&] { module->function<void(int*, int)>("consumer")(&result, n); }, 0);
+    sim.launch(
+        "producer", [&] { module->function<void(int)>("producer")(n); }, 0);
+    sim.launch(
+        "consumer", [&] { module->function<void(int*, int)>("consumer")(&result, n); }, 0);
     sim.wait_kernels();
   });
   const auto stats = sim.kernel_stats();
@@ -135,8 +137,10 @@ TEST(ProducerConsumer, ValuesLeftInAChannelAreReported) {
   sim.attach(module);
   int result = 0;
   sim.run([&] {
-    sim.launch("producer", [&] { module->function<void(int)>("producer")(10); }, 0);
-    sim.launch("consumer", [&] { module->function<void(int*, int)>("consumer")(&result, 7); }, 0);
+    sim.launch(
+        "producer", [&] { module->function<void(int)>("producer")(10); }, 0);
+    sim.launch(
+        "consumer", [&] { module->function<void(int*, int)>("consumer")(&result, 7); }, 0);
     sim.wait_kernels();
   });
   const auto warnings = sim.leftover_warnings();
@@ -153,8 +157,10 @@ DeadlockError deadlock_of(const std::string& file, const std::function<void(Nati
   sim.attach(module);
   try {
     sim.run([&] {
-      sim.launch(a_name, [&] { a(*module); }, 0);
-      sim.launch(b_name, [&] { b(*module); }, 0);
+      sim.launch(
+          a_name, [&] { a(*module); }, 0);
+      sim.launch(
+          b_name, [&] { b(*module); }, 0);
       sim.wait_kernels();
     });
   } catch (const DeadlockError& e) {
@@ -240,8 +246,9 @@ TEST(Deadlock, TheSimulationRunsAgainAfterADeadlock) {
   sim.attach(module);
   std::vector<int> out(10);
   sim.run([&] {
-    sim.launch("countedLoop",
-               [&] { module->function<void(int*, int)>("countedLoop")(out.data(), 10); }, 0);
+    sim.launch(
+        "countedLoop", [&] { module->function<void(int*, int)>("countedLoop")(out.data(), 10); },
+        0);
     sim.wait_kernels();
   });
   EXPECT_EQ(out[9], 16);
@@ -268,8 +275,10 @@ std::optional<uint64_t> run_burst(const std::map<std::string, int>& depths) {
   int out = 0;
   try {
     sim.run([&] {
-      sim.launch("writer", [&] { module->function<void(int)>("writer")(3); }, 0);
-      sim.launch("reader", [&] { module->function<void(int*, int)>("reader")(&out, 3); }, 0);
+      sim.launch(
+          "writer", [&] { module->function<void(int)>("writer")(3); }, 0);
+      sim.launch(
+          "reader", [&] { module->function<void(int*, int)>("reader")(&out, 3); }, 0);
       sim.wait_kernels();
     });
   } catch (const DeadlockError&) {

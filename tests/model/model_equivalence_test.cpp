@@ -3,6 +3,7 @@
 // file name every channel and kernel.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <tuple>
@@ -90,6 +91,20 @@ TEST(ModelWaves, VcdAndSaveFileNameEveryChannelAndKernel) {
   EXPECT_NE(gtkw.find("[dumpfile] \"channels.vcd\""), std::string::npos) << gtkw;
   EXPECT_NE(gtkw.find("model.channels.ca2p.fill[15:0]"), std::string::npos) << gtkw;
   EXPECT_NE(gtkw.find("model.kernels.combinedAggregator.state[1:0]"), std::string::npos) << gtkw;
+
+  // FST through GTKWave's converter; reading it back with GTKWave's fst2vcd proves both files
+  // parse as GTKWave parses them.
+  spec.model.waves = test::temp_dir() / "channels.fst";
+  run_design(spec, recording.events);
+  const auto back = test::temp_dir() / "back.vcd";
+  ASSERT_EQ(std::system(
+                ("fst2vcd '" + spec.model.waves.string() + "' > '" + back.string() + "'").c_str()),
+            0);
+  const std::string round_trip = read_all(back);
+  EXPECT_NE(round_trip.find("fill"), std::string::npos);
+  EXPECT_NE(round_trip.find("combinedPixelProducer"), std::string::npos);
+  EXPECT_NE(read_all(test::temp_dir() / "channels.gtkw").find("[dumpfile] \"channels.fst\""),
+            std::string::npos);
 }
 
 }  // namespace
