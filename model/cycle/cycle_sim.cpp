@@ -255,6 +255,25 @@ void CycleSim::close_interval(Channel& c) {
   c.last_change_cycle = now;
 }
 
+// A value written in cycle T is readable from T + 1; both ends wake the other side's waiters.
+void CycleSim::push(Channel& c, Int4 value, uint64_t origin_cycle) {
+  close_interval(c);
+  c.queue.push_back({value, now_cycles() + 1, origin_cycle});
+  ++c.stats.writes;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+}
+
+FifoEntry CycleSim::pop(Channel& c) {
+  close_interval(c);
+  const FifoEntry entry = c.queue.front();
+  c.queue.pop_front();
+  ++c.stats.reads;
+  record_fill(c);
+  c.changed.notify(sc_core::SC_ZERO_TIME);
+  return entry;
+}
+
 Int4 CycleSim::kernel_read(void* channel, int site) {
   Kernel& k = *current_;
   flush(k);
@@ -272,12 +291,7 @@ Int4 CycleSim::kernel_read(void* channel, int site) {
     }
     stall(k, c, false, site);
   }
-  close_interval(c);
-  const FifoEntry entry = c.queue.front();
-  c.queue.pop_front();
-  ++c.stats.reads;
-  record_fill(c);
-  c.changed.notify(sc_core::SC_ZERO_TIME);
+  const FifoEntry entry = pop(c);
   k.origin_cycle = entry.origin_cycle;
   return entry.value;
 }
@@ -287,11 +301,7 @@ void CycleSim::kernel_write(void* channel, Int4 value, int site) {
   flush(k);
   Channel& c = channel_at(channel, k.module, site);
   while (c.queue.size() >= size_t(c.depth)) stall(k, c, true, site);
-  close_interval(c);
-  c.queue.push_back({value, now_cycles() + 1, k.origin_cycle});
-  ++c.stats.writes;
-  record_fill(c);
-  c.changed.notify(sc_core::SC_ZERO_TIME);
+  push(c, value, k.origin_cycle);
 }
 
 void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle) {
@@ -304,11 +314,7 @@ void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle
     host_blocked_ = false;
     if (aborting_) throw SimulationAborted{};
   }
-  close_interval(c);
-  c.queue.push_back({value, now_cycles() + 1, origin_cycle});
-  ++c.stats.writes;
-  record_fill(c);
-  c.changed.notify(sc_core::SC_ZERO_TIME);
+  push(c, value, origin_cycle);
 }
 
 FifoEntry CycleSim::host_read(const void* channel) {
@@ -326,13 +332,7 @@ FifoEntry CycleSim::host_read(const void* channel) {
     host_blocked_ = false;
     if (aborting_) throw SimulationAborted{};
   }
-  close_interval(c);
-  const FifoEntry entry = c.queue.front();
-  c.queue.pop_front();
-  ++c.stats.reads;
-  record_fill(c);
-  c.changed.notify(sc_core::SC_ZERO_TIME);
-  return entry;
+  return pop(c);
 }
 
 void CycleSim::launch(const std::string& name, std::function<void()> body, uint64_t origin_cycle) {

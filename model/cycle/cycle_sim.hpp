@@ -147,6 +147,8 @@ class CycleSim {
   void set_state(Kernel& k, int state, const Channel* on = nullptr);
   void record_fill(Channel& c);
   void close_interval(Channel& c);
+  void push(Channel& c, Int4 value, uint64_t origin_cycle);
+  FifoEntry pop(Channel& c);
   std::string describe_site(const Kernel& k, int site) const;
   [[noreturn]] void report_deadlock();
 
