@@ -3,6 +3,7 @@
 // left in channels, and the depth search.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <systemc>
 
@@ -74,6 +75,8 @@ TEST_P(CountedLoop, TakesNTimesIIPlusLatencyPlusTheStraightLineLatency) {
   // A loop that is not entered (n = 0) adds nothing, not even its latency.
   const uint64_t expected =
       uint64_t(straight_line) + (n > 0 ? uint64_t(n) * 1 + uint64_t(latency) : 0);
+  std::printf("[ figures  ] n %d, II 1, loop latency %d, straight-line latency %d: %llu cycles\n",
+              n, latency, straight_line, static_cast<unsigned long long>(end_cycle));
   EXPECT_EQ(end_cycle, expected);
   EXPECT_EQ(stats_of(sim.kernel_stats(), "countedLoop").busy_cycles, expected);
   EXPECT_EQ(stats_of(sim.kernel_stats(), "countedLoop").stalled_cycles(), 0u);
@@ -121,6 +124,13 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
     sim.wait_kernels();
   });
   const auto stats = sim.kernel_stats();
+  std::printf("[ figures  ] n %d, depth %d: producer stalled %llu cycles, consumer %llu (predicted "
+              "%llu, %llu)\n",
+              n, depth,
+              static_cast<unsigned long long>(stats_of(stats, "producer").stalled_cycles()),
+              static_cast<unsigned long long>(stats_of(stats, "consumer").stalled_cycles()),
+              static_cast<unsigned long long>(producer_stall),
+              static_cast<unsigned long long>(consumer_stall));
   EXPECT_EQ(stats_of(stats, "producer").stalled_cycles(), producer_stall);
   EXPECT_EQ(stats_of(stats, "consumer").stalled_cycles(), consumer_stall);
   const auto channels = sim.channel_stats();
@@ -164,6 +174,7 @@ DeadlockError deadlock_of(const std::string& file, const std::function<void(Nati
       sim.wait_kernels();
     });
   } catch (const DeadlockError& e) {
+    std::printf("%s", e.what());  // the report as a user sees it
     return e;
   }
   ADD_FAILURE() << file << " did not deadlock";
