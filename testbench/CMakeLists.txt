@@ -18,3 +18,74 @@ threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model" PASS "${
 threefold_testbench(three_way_bundled_scene TIMEOUT 1200 LABELS "model;slow"
   PASS "holds in the model[^\n]*\n(.|\n)*${identical}"
   ARGS ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
+
+# RTL co-simulation (DESIGN 4.4): rtl/ verilated into SystemC modules, driven by the cycle model.
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+
+# One verilated level producer per sensor size the co-simulation runs (its frames are sized at
+# verilation time, as the kernel's are at compile time).
+function(threefold_cosim_rtl target width height)
+  verilate(${target} SYSTEMC TRACE_FST PREFIX Vlevel_producer_${width}x${height}
+           SOURCES ${CMAKE_SOURCE_DIR}/rtl/level_producer.sv
+           VERILATOR_ARGS -Wall -GIMG_W=${width} -GIMG_H=${height})
+endfunction()
+
+add_executable(threefold-cosim cosim/cosim_main.cpp cosim/level_producer_cosim.cpp cosim/rtl_area.cpp)
+target_include_directories(threefold-cosim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Verilator's own headers are not ours to warn about.
+target_include_directories(threefold-cosim SYSTEM PRIVATE ${VERILATOR_ROOT}/include
+                           ${VERILATOR_ROOT}/include/vltstd)
+target_link_libraries(threefold-cosim PRIVATE threefold_cli threefold_runner threefold_cycle)
+set_source_files_properties(cosim/cosim_main.cpp cosim/level_producer_cosim.cpp cosim/rtl_area.cpp
+                            PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wpedantic")
+set_target_properties(threefold-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+threefold_cosim_rtl(threefold-cosim 320 240)
+threefold_cosim_rtl(threefold-cosim 128 128)
+
+# The RTL's unit testbenches (Verilator's C++ models: no SystemC, many in one process).
+add_executable(rtl_tests rtl_tests/rtl_testbench_test.cpp)
+target_include_directories(rtl_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include
+                           ${VERILATOR_ROOT}/include/vltstd)
+target_link_libraries(rtl_tests PRIVATE GTest::gtest_main)
+set_source_files_properties(rtl_tests/rtl_testbench_test.cpp
+                            PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wpedantic")
+verilate(rtl_tests TRACE_FST PREFIX Vchannel_fifo_d4 SOURCES ${CMAKE_SOURCE_DIR}/rtl/channel_fifo.sv
+         VERILATOR_ARGS -Wall -GWIDTH=32 -GDEPTH=4)
+verilate(rtl_tests TRACE_FST PREFIX Vchannel_fifo_d1 SOURCES ${CMAKE_SOURCE_DIR}/rtl/channel_fifo.sv
+         VERILATOR_ARGS -Wall -GWIDTH=32 -GDEPTH=1)
+verilate(rtl_tests TRACE_FST PREFIX Vlevel_producer_8x4 SOURCES ${CMAKE_SOURCE_DIR}/rtl/level_producer.sv
+         VERILATOR_ARGS -Wall -GIMG_W=8 -GIMG_H=4)
+gtest_discover_tests(rtl_tests TEST_PREFIX "cosim/" DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
+                     PROPERTIES LABELS cosim TIMEOUT 120)
+
+# Co-simulation runs (label cosim), each its own process: one SystemC elaboration per process.
+function(threefold_cosim_test name)
+  cmake_parse_arguments(T "" "TIMEOUT;PASS" "ARGS" ${ARGN})
+  add_test(NAME cosim/${name} COMMAND threefold-cosim ${T_ARGS})
+  set_tests_properties(cosim/${name} PROPERTIES LABELS cosim TIMEOUT ${T_TIMEOUT}
+                       PASS_REGULAR_EXPRESSION "${T_PASS}" FAIL_REGULAR_EXPRESSION "DIFFER")
+endfunction()
+
+set(cosim_identical "level events +[0-9,]+ \\(golden [0-9,]+\\): bit-identical to golden")
+threefold_cosim_test(level_producer_nstlogo TIMEOUT 120 PASS "${cosim_identical}"
+  ARGS --no-model --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
+threefold_cosim_test(level_producer_bundled_scene TIMEOUT 300 PASS "${cosim_identical}"
+  ARGS --no-model ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
+# At the II the estimator gives the kernel's loop, the RTL's cycles must match the model's.
+threefold_cosim_test(level_producer_cycles_match_the_model_at_the_kernels_ii TIMEOUT 300
+  PASS "${cosim_identical}(.|\n)*RTL / model = [0-9.]+ \\(within 10%\\)"
+  ARGS --rtl-ii 4 ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
+threefold_cosim_test(area_yosys_beside_the_estimator TIMEOUT 300
+  PASS "level_producer.sv +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +kernel combinedPixelProducer +[0-9]+ +[0-9]+"
+  ARGS --area)
+add_dependencies(threefold-cosim bundled_scene)
+
+# Every RTL file lint-clean under verilator -Wall, at the parameters the builds use.
+function(threefold_rtl_lint name file)
+  add_test(NAME cosim/lint_${name} COMMAND verilator --lint-only -Wall ${ARGN} ${CMAKE_SOURCE_DIR}/rtl/${file})
+  set_tests_properties(cosim/lint_${name} PROPERTIES LABELS cosim TIMEOUT 60)
+endfunction()
+threefold_rtl_lint(channel_fifo channel_fifo.sv)
+threefold_rtl_lint(channel_fifo_depth1 channel_fifo.sv -GDEPTH=1)
+threefold_rtl_lint(level_producer level_producer.sv)
+threefold_rtl_lint(level_producer_128x128 level_producer.sv -GIMG_W=128 -GIMG_H=128)

@@ -157,6 +157,13 @@ void CycleSim::declare_host_pipe(const void* address, const std::string& name, i
   channels_[address] = std::move(channel);
 }
 
+void CycleSim::declare_channel(const void* address, const std::string& name) {
+  auto channel = std::make_unique<Channel>();
+  channel->name = name;
+  channel->depth = *static_cast<const int*>(address);
+  channels_[address] = std::move(channel);
+}
+
 CycleSim::Channel& CycleSim::channel_at(const void* address, const Module* module, int site) {
   auto& slot = channels_[address];
   const bool fresh = !slot;
@@ -332,6 +339,12 @@ FifoEntry CycleSim::host_read(const void* channel) {
     host_blocked_ = false;
     if (aborting_) throw SimulationAborted{};
   }
+  return pop(c);
+}
+
+std::optional<FifoEntry> CycleSim::try_host_read(const void* channel) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  if (c.queue.empty() || c.queue.front().visible_cycle > now_cycles()) return std::nullopt;
   return pop(c);
 }
 

@@ -106,6 +106,9 @@ class CycleSim {
   // A host-side FIFO (a host pipe): the kernel sees `address` as its tf_channel*.
   void declare_host_pipe(const void* address, const std::string& name, int depth, bool host_writes);
 
+  // A kernel channel the host side will touch before any kernel does (an RTL adapter).
+  void declare_channel(const void* address, const std::string& name);
+
   // --- From inside the simulation (the host's process) ---
   // Starts an invocation of `kernel` (a kernel of an attached module) running `body`, which
   // calls the native function. `origin_cycle` tags what it writes to channels.
@@ -118,6 +121,10 @@ class CycleSim {
   uint64_t now_cycles() const;
   void host_write(const void* channel, Int4 value, uint64_t origin_cycle);
   FifoEntry host_read(const void* channel);
+  // A value readable now, without waiting (an RTL adapter polls once per clock cycle).
+  std::optional<FifoEntry> try_host_read(const void* channel);
+  // The period of the kernel clock, for clocking RTL in step with the model.
+  uint64_t period_ps() const { return period_ps_; }
 
   // Runs `host` as the host's SystemC process until nothing is left to do. Throws
   // DeadlockError when every live process is blocked on a channel, after ending them.
