@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all setup configure build demo test test-fast bench fuzz format clean
+.PHONY: all setup configure build demo test test-fast bench cosim fuzz format clean
 
 all: build
 
@@ -31,6 +31,11 @@ test-fast: build
 
 bench: build
 	@scripts/bench.sh $(BUILD_DIR)
+
+# The channels design with its level producer as RTL (Verilator) on the bundled scene, the
+# RTL's waveform in waveforms/, and yosys's area beside the estimator's.
+cosim: build
+	@scripts/cosim.sh $(BUILD_DIR)
 
 # libFuzzer on every binary reader for FUZZ_SECONDS each; not part of `make test`.
 fuzz: setup

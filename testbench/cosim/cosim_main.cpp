@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "cli/cli_support.hpp"
 #include "cli/stereo_options.hpp"
@@ -24,6 +26,35 @@ struct Args {
   bool area = false;
 };
 
+// A GTKWave save file laying out the RTL's handshakes, pipeline and frame port.
+void write_level_producer_gtkw(const std::filesystem::path& path, const std::string& dumpfile,
+                               const StereoParams& params) {
+  int address_bits = 0;  // the RTL's AW: $clog2(NUM_SCR * IMG_W * IMG_H)
+  while ((uint64_t(1) << address_bits) < uint64_t(NUM_SCR) * params.width * params.height)
+    ++address_bits;
+  const std::string address = "s2_address[" + std::to_string(address_bits - 1) + ":0]";
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  out << "[*] threefold RTL co-simulation: level producer\n[dumpfile] \"" << dumpfile
+      << "\"\n[timestart] 0\n[size] 1600 900\n[signals_width] 320\n";
+  const char* groups[][2] = {{"clock and control", "clk reset clear clearing issue_interval[3:0]"},
+                             {"input (ca2p): valid/ready",
+                              "in_valid in_ready in_t[31:0] in_xy[31:0] in_value[31:0] "
+                              "in_camera[31:0]"},
+                             {"pipeline: stage 2 and forwarding",
+                              "s2_valid ADDRESS read_word[31:0] last_valid "
+                              "last_level[31:0]"},
+                             {"output: level events",
+                              "out_valid out_ready out_t[31:0] out_xy[31:0] out_level[31:0] "
+                              "out_camera[31:0]"}};
+  for (const auto& [title, signals] : groups) {
+    out << "@200\n-" << title << "\n@24\n";
+    std::istringstream names(signals);
+    for (std::string name; names >> name;)
+      out << "level_producer.level_producer." << (name == "ADDRESS" ? address : name) << "\n";
+  }
+}
+
 int run(Args& args) {
   if (args.area) {
     if (args.read.width) args.options.config.params.width = *args.read.width;
@@ -31,6 +62,8 @@ int run(Args& args) {
     print_area_comparison(args.options.config);
     return 0;
   }
+  if (args.options.waves.has_parent_path())
+    std::filesystem::create_directories(args.options.waves.parent_path());
   auto recording = load_stereo_recording(args.inputs, args.read);
   cli::adopt_sensor_size(recording, args.options.config.params);
   // The co-simulation first: its RTL module must exist before SystemC's first sc_start.
@@ -51,8 +84,8 @@ int run(Args& args) {
   fmt::print("threefold cosim: design channels, {} input events, RTL {} at II {}, {:.1f} MHz\n",
              cli::with_commas(recording.events.size()), cosim.rtl_model,
              args.options.issue_interval, cosim.clock_mhz);
-  fmt::print("  level events       {} (golden {}): {}\n", cli::with_commas(cosim.level_events.size()),
-             cli::with_commas(expected.size()),
+  fmt::print("  level events       {} (golden {}): {}\n",
+             cli::with_commas(cosim.level_events.size()), cli::with_commas(expected.size()),
              identical ? "bit-identical to golden"
                        : fmt::format("DIFFER from golden at event {}", first_difference));
   fmt::print("  invocations        {} (combinedAggregator in the cycle model, the RTL producer)\n",
@@ -60,27 +93,36 @@ int run(Args& args) {
   fmt::print("  modelled time      {} cycles ({:.3f} ms)\n", cosim.total_cycles,
              double(cosim.total_cycles) / cosim.clock_mhz / 1e3);
   const uint64_t rtl_cycles = cosim.rtl_busy_cycles + cosim.rtl_clear_cycles;
-  fmt::print("  RTL level producer {} busy cycles + {} clearing the frames = {} cycles for {} "
-             "packets ({:.3f} busy cycles per packet)\n",
-             cosim.rtl_busy_cycles, cosim.rtl_clear_cycles, rtl_cycles, cosim.rtl_accepted,
-             double(cosim.rtl_busy_cycles) / double(std::max<uint64_t>(1, cosim.rtl_accepted)));
+  fmt::print(
+      "  RTL level producer {} busy cycles + {} clearing the frames = {} cycles for {} "
+      "packets ({:.3f} busy cycles per packet)\n",
+      cosim.rtl_busy_cycles, cosim.rtl_clear_cycles, rtl_cycles, cosim.rtl_accepted,
+      double(cosim.rtl_busy_cycles) / double(std::max<uint64_t>(1, cosim.rtl_accepted)));
   if (args.compare_model) {
     spec.target = Target::model;
     const RunOutcome modelled = run_design(spec, recording.events);
     for (const auto& k : modelled.timing->kernels) {
       if (k.name != "combinedPixelProducer") continue;
       const double ratio = double(rtl_cycles) / double(k.busy_cycles);
-      fmt::print("  cycle model        combinedPixelProducer busy {} cycles: RTL / model = {:.3f} "
-                 "({}within 10%)\n",
-                 k.busy_cycles, ratio, std::abs(ratio - 1) <= 0.10 ? "" : "NOT ");
+      fmt::print(
+          "  cycle model        combinedPixelProducer busy {} cycles: RTL / model = {:.3f} "
+          "({}within 10%)\n",
+          k.busy_cycles, ratio, std::abs(ratio - 1) <= 0.10 ? "" : "NOT ");
     }
   }
-  fmt::print("  speed              {:.0f} input events/s, {:.0f} kernel cycles/s, {:.0f} RTL "
-             "cycles/s ({:.3f} s wall)\n",
-             double(recording.events.size()) / cosim.wall_s,
-             double(cosim.total_cycles) / cosim.wall_s,
-             double(cosim.rtl_clocked_cycles) / cosim.wall_s, cosim.wall_s);
-  if (!args.options.waves.empty()) fmt::print("wrote {}\n", args.options.waves.string());
+  fmt::print(
+      "  speed              {:.0f} input events/s, {:.0f} kernel cycles/s, {:.0f} RTL "
+      "cycles/s ({:.3f} s wall)\n",
+      double(recording.events.size()) / cosim.wall_s, double(cosim.total_cycles) / cosim.wall_s,
+      double(cosim.rtl_clocked_cycles) / cosim.wall_s, cosim.wall_s);
+  if (!args.options.waves.empty()) {
+    auto save = args.options.waves;
+    save.replace_extension(".gtkw");
+    write_level_producer_gtkw(save, args.options.waves.filename().string(),
+                              args.options.config.params);
+    fmt::print("wrote {} and {} (open with: gtkwave -a {} {})\n", args.options.waves.string(),
+               save.string(), save.string(), args.options.waves.string());
+  }
   return identical ? 0 : 3;
 }
 

@@ -77,7 +77,8 @@ class Adapter {
     const bool took = pending_ && pins_.in_ready.read();
     const bool gave = pins_.out_valid.read();
     const int32_t t = int32_t(pins_.out_t.read()), xy = int32_t(pins_.out_xy.read());
-    const int32_t level = int32_t(pins_.out_level.read()), camera = int32_t(pins_.out_camera.read());
+    const int32_t level = int32_t(pins_.out_level.read()),
+                  camera = int32_t(pins_.out_camera.read());
     if (pending_ || in_flight_ > 0) ++result_.rtl_busy_cycles;
     edge();
     if (took) {
@@ -186,8 +187,8 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
   sim.run([&] {
     adapter.reset();
     for (size_t k = 0; k < packets; ++k) {
-      const auto packet = events.subspan(k * per_packet,
-                                         std::min(per_packet, events.size() - k * per_packet));
+      const auto packet =
+          events.subspan(k * per_packet, std::min(per_packet, events.size() - k * per_packet));
       input.clear();
       for (const Event& e : packet)
         input.insert(input.end(), {int32_t(e.t_us), PACK_XY(int32_t(e.x), int32_t(e.y)),
@@ -207,7 +208,13 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
       ++result.packets;
     }
   });
-  if (trace) trace->close();
+  if (trace) {
+    trace->close();
+    // SystemC keeps calling its trace files at every later sc_start (the model's run that
+    // follows); this one must outlive the process's simulations.
+    static std::unique_ptr<VerilatedFstSc> closed;
+    closed = std::move(trace);
+  }
   result.total_cycles = sim.cycles_since_start();
   for (const std::string& w : sim.leftover_warnings())
     throw std::runtime_error("co-simulation left data in a channel: " + w);

@@ -17,21 +17,21 @@ namespace threefold::cosim {
 
 struct CosimOptions {
   KernelConfig config;
-  int issue_interval = 1;         // the RTL's II (its design point is 1)
-  std::filesystem::path waves;    // FST of the RTL's signals, or empty
+  int issue_interval = 1;       // the RTL's II (its design point is 1)
+  std::filesystem::path waves;  // FST of the RTL's signals, or empty
 };
 
 struct CosimResult {
   std::vector<PixelEvent> level_events;  // in output order, as the kernel's out buffer
   uint64_t packets = 0;
-  uint64_t total_cycles = 0;          // the whole co-simulation, in kernel clock cycles
-  uint64_t rtl_clocked_cycles = 0;    // cycles the adapter clocked the RTL (it skips idle ones)
-  uint64_t rtl_clear_cycles = 0;      // zeroing the frames (the kernel's initialize loop)
-  uint64_t rtl_busy_cycles = 0;       // cycles with a packet offered or inside the RTL
-  uint64_t rtl_accepted = 0;          // packets taken, end packets included
+  uint64_t total_cycles = 0;        // the whole co-simulation, in kernel clock cycles
+  uint64_t rtl_clocked_cycles = 0;  // cycles the adapter clocked the RTL (it skips idle ones)
+  uint64_t rtl_clear_cycles = 0;    // zeroing the frames (the kernel's initialize loop)
+  uint64_t rtl_busy_cycles = 0;     // cycles with a packet offered or inside the RTL
+  uint64_t rtl_accepted = 0;        // packets taken, end packets included
   double clock_mhz = 0;
   double wall_s = 0;
-  std::string rtl_model;              // the verilated module used
+  std::string rtl_model;  // the verilated module used
 };
 
 // Throws std::runtime_error when the sensor size has no verilated level producer.

@@ -35,8 +35,8 @@ YosysCells synthesise(const std::string& file, const std::string& top,
   const auto log = std::filesystem::temp_directory_path() /
                    fmt::format("threefold-yosys-{}-{}.log", top, getpid());
   const std::string script = fmt::format(
-      "read_verilog -sv {0}; chparam{1} {2}; synth_intel_alm -family cyclonev -top {2}; stat",
-      file, chparam, top);
+      "read_verilog -sv {0}; chparam{1} {2}; synth_intel_alm -family cyclonev -top {2}; stat", file,
+      chparam, top);
   const int status =
       std::system(fmt::format("yosys -p '{}' > '{}' 2>&1", script, log.string()).c_str());
   std::ifstream in(log);
@@ -67,9 +67,10 @@ void print_area_comparison(const KernelConfig& config) {
   const YosysCells fifo = synthesise((rtl / "channel_fifo.sv").string(), "channel_fifo",
                                      {{"WIDTH", 128}, {"DEPTH", config.ca2p_depth}});
   const model::DesignEstimate estimate = model::estimate_design("channels", config);
-  fmt::print("area: the RTL through yosys (synth_intel_alm -family cyclonev) beside the Stratix V "
-             "estimator ({}x{})\n",
-             p.width, p.height);
+  fmt::print(
+      "area: the RTL through yosys (synth_intel_alm -family cyclonev) beside the Stratix V "
+      "estimator ({}x{})\n",
+      p.width, p.height);
   fmt::print("  {:<34} {:>8} {:>8} {:>8} {:>8}   {:<30} {:>8} {:>9} {:>6}\n", "RTL block", "LUTs",
              "FFs", "M10K", "MLAB", "estimator", "ALMs", "registers", "M20K");
   for (const auto& k : estimate.kernels) {

@@ -124,13 +124,13 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
     sim.wait_kernels();
   });
   const auto stats = sim.kernel_stats();
-  std::printf("[ figures  ] n %d, depth %d: producer stalled %llu cycles, consumer %llu (predicted "
-              "%llu, %llu)\n",
-              n, depth,
-              static_cast<unsigned long long>(stats_of(stats, "producer").stalled_cycles()),
-              static_cast<unsigned long long>(stats_of(stats, "consumer").stalled_cycles()),
-              static_cast<unsigned long long>(producer_stall),
-              static_cast<unsigned long long>(consumer_stall));
+  std::printf(
+      "[ figures  ] n %d, depth %d: producer stalled %llu cycles, consumer %llu (predicted "
+      "%llu, %llu)\n",
+      n, depth, static_cast<unsigned long long>(stats_of(stats, "producer").stalled_cycles()),
+      static_cast<unsigned long long>(stats_of(stats, "consumer").stalled_cycles()),
+      static_cast<unsigned long long>(producer_stall),
+      static_cast<unsigned long long>(consumer_stall));
   EXPECT_EQ(stats_of(stats, "producer").stalled_cycles(), producer_stall);
   EXPECT_EQ(stats_of(stats, "consumer").stalled_cycles(), consumer_stall);
   const auto channels = sim.channel_stats();
