@@ -24,10 +24,9 @@ class SeedModelKernels final : public ModelKernels {
  public:
   SeedModelKernels(Design design, const KernelConfig& config, const ModelOptions& options)
       : design_(design),
-        config_(config),
         options_(options),
-        board_(BoardProfile::load(options.board)),
-        sim_(sim_options(options, board_)),
+        board_(load_board(options)),
+        sim_(sim_options(options)),
         module_(NativeModule::load(std::string(design_name(design)), config.defines(),
                                    NativeBuild::timed)),
         host_(config.params),
@@ -196,8 +195,13 @@ class SeedModelKernels final : public ModelKernels {
   }
 
  private:
-  static CycleSimOptions sim_options(const ModelOptions& options, BoardProfile& board) {
+  static BoardProfile load_board(const ModelOptions& options) {
+    BoardProfile board = BoardProfile::load(options.board);
     for (const std::string& o : options.board_overrides) board.override_with(o);
+    return board;
+  }
+
+  static CycleSimOptions sim_options(const ModelOptions& options) {
     CycleSimOptions s;
     s.clock_mhz = options.clock_mhz;
     s.depth_overrides = options.depths;
@@ -292,7 +296,6 @@ class SeedModelKernels final : public ModelKernels {
   }
 
   Design design_;
-  KernelConfig config_;
   ModelOptions options_;
   BoardProfile board_;
   CycleSim sim_;

@@ -311,16 +311,18 @@ void CycleSim::kernel_write(void* channel, Int4 value, int site) {
   push(c, value, k.origin_cycle);
 }
 
+void CycleSim::host_wait(Channel& c, const char* operation) {
+  host_blocked_ = true;
+  host_blocked_on_ =
+      fmt::format("{} of host pipe {} ({}/{})", operation, c.name, c.queue.size(), c.depth);
+  sc_core::wait(c.changed);
+  host_blocked_ = false;
+  if (aborting_) throw SimulationAborted{};
+}
+
 void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle) {
   Channel& c = channel_at(channel, nullptr, -1);
-  while (c.queue.size() >= size_t(c.depth)) {
-    host_blocked_ = true;
-    host_blocked_on_ =
-        fmt::format("write of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
-    sc_core::wait(c.changed);
-    host_blocked_ = false;
-    if (aborting_) throw SimulationAborted{};
-  }
+  while (c.queue.size() >= size_t(c.depth)) host_wait(c, "write");
   push(c, value, origin_cycle);
 }
 
@@ -333,11 +335,7 @@ FifoEntry CycleSim::host_read(const void* channel) {
       wait_cycles(visible - now_cycles());
       continue;
     }
-    host_blocked_ = true;
-    host_blocked_on_ = fmt::format("read of host pipe {} ({}/{})", c.name, c.queue.size(), c.depth);
-    sc_core::wait(c.changed);
-    host_blocked_ = false;
-    if (aborting_) throw SimulationAborted{};
+    host_wait(c, "read");
   }
   return pop(c);
 }
@@ -459,6 +457,30 @@ std::string CycleSim::describe_site(const Kernel& k, int site) const {
   return k.module->sites[size_t(site)].location;
 }
 
+namespace {
+
+// The first cycle of the wait-for graph reached from a blocked call, as a path that ends where
+// it starts; empty when every path ends at a kernel that is not waiting.
+std::vector<std::string> wait_for_cycle(const std::vector<BlockedCall>& blocked,
+                                        const std::map<std::string, std::string>& waits_for) {
+  for (const BlockedCall& start : blocked) {
+    std::vector<std::string> path{start.waiter};
+    for (auto next = waits_for.find(start.waiter); next != waits_for.end();
+         next = waits_for.find(next->second)) {
+      const auto seen = std::find(path.begin(), path.end(), next->second);
+      if (seen != path.end()) {
+        std::vector<std::string> loop(seen, path.end());
+        loop.push_back(next->second);
+        return loop;
+      }
+      path.push_back(next->second);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 void CycleSim::report_deadlock() {
   const uint64_t cycle = now_cycles();
   std::vector<BlockedCall> blocked;
@@ -493,25 +515,11 @@ void CycleSim::report_deadlock() {
     text += fmt::format("  host waiting for {}\n", host_blocked_on_);
     blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});
   }
-  // The wait-for cycle, from the first blocked kernel that is on one.
-  for (const BlockedCall& start : blocked) {
-    std::vector<std::string> path{start.waiter};
-    std::set<std::string> seen{start.waiter};
-    for (auto next = waits_for.find(start.waiter); next != waits_for.end();
-         next = waits_for.find(next->second)) {
-      if (seen.count(next->second)) {
-        const auto from = std::find(path.begin(), path.end(), next->second);
-        std::vector<std::string> loop(from, path.end());
-        loop.push_back(next->second);
-        text += fmt::format("wait-for cycle: {}\n", fmt::join(loop, " -> "));
-        goto found;
-      }
-      path.push_back(next->second);
-      seen.insert(next->second);
-    }
-  }
-  text += "no wait-for cycle among the kernels: a blocked kernel waits for one that has finished\n";
-found:
+  const std::vector<std::string> loop = wait_for_cycle(blocked, waits_for);
+  text += loop.empty()
+              ? "no wait-for cycle among the kernels: a blocked kernel waits for one that has "
+                "finished\n"
+              : fmt::format("wait-for cycle: {}\n", fmt::join(loop, " -> "));
   // End the blocked processes by unwinding them, so the next simulation starts clean.
   aborting_ = true;
   for (auto& [name, k] : kernels_)

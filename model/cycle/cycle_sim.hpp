@@ -154,6 +154,7 @@ class CycleSim {
   void set_state(Kernel& k, int state, const Channel* on = nullptr);
   void record_fill(Channel& c);
   void close_interval(Channel& c);
+  void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
   void push(Channel& c, Int4 value, uint64_t origin_cycle);
   FifoEntry pop(Channel& c);
   std::string describe_site(const Kernel& k, int site) const;
