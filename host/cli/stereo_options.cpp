@@ -18,16 +18,28 @@ void add_stereo_options(CLI::App& command, StereoParams& params) {
       ->check(CLI::Range(1, 256));
 }
 
+namespace {
+
+// NAME=VALUE of a repeatable option (-D, --depth); a usage error naming the option otherwise.
+std::pair<std::string, std::string> name_and_value(const char* option, const std::string& item,
+                                                   const char* expected) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CLI::ValidationError(option,
+                               std::string("expected ") + expected + ", got '" + item + "'");
+  return {item.substr(0, eq), item.substr(eq + 1)};
+}
+
+}  // namespace
+
 void add_kernel_options(CLI::App& command, RunSpec& spec) {
   command
       .add_option_function<std::vector<std::string>>(
           "-D,--define",
           [&spec](const std::vector<std::string>& items) {
             for (const auto& item : items) {
-              const auto eq = item.find('=');
-              if (eq == std::string::npos || eq == 0)
-                throw CLI::ValidationError("-D", "expected NAME=VALUE, got '" + item + "'");
-              spec.config.extra_defines[item.substr(0, eq)] = item.substr(eq + 1);
+              auto [name, value] = name_and_value("-D", item, "NAME=VALUE");
+              spec.config.extra_defines[name] = value;
             }
           },
           "Kernel compile-time parameter NAME=VALUE (as for aoc); overrides the options below")
@@ -73,14 +85,14 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
       .add_option_function<std::vector<std::string>>(
           "--depth",
           [&model](const std::vector<std::string>& items) {
+            const char* expected = "CHANNEL=N with N >= 1";
             for (const auto& item : items) {
-              const auto eq = item.find('=');
+              const auto [name, value] = name_and_value("--depth", item, expected);
               int depth = 0;
-              if (eq == std::string::npos || eq == 0 ||
-                  !CLI::detail::lexical_cast(item.substr(eq + 1), depth) || depth < 1)
-                throw CLI::ValidationError("--depth",
-                                           "expected CHANNEL=N with N >= 1, got '" + item + "'");
-              model.depths[item.substr(0, eq)] = depth;
+              if (!CLI::detail::lexical_cast(value, depth) || depth < 1)
+                throw CLI::ValidationError(
+                    "--depth", std::string("expected ") + expected + ", got '" + item + "'");
+              model.depths[name] = depth;
             }
           },
           "Cycle model: run a channel at depth N instead of its declared depth (repeatable)")
