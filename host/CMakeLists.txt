@@ -37,6 +37,7 @@ target_link_libraries(threefold_sim PUBLIC threefold_io PRIVATE threefold_warnin
 
 add_executable(threefold
   cli/main.cpp
+  cli/check_command.cpp
   cli/convert_command.cpp
   cli/depths_command.cpp
   cli/devices_command.cpp
@@ -87,7 +88,7 @@ target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs t
                       PRIVATE threefold_warnings)
 
 # The options and helpers every command-line program shares (threefold, threefold-cosim).
-add_library(threefold_cli STATIC cli/cli_support.cpp cli/stereo_options.cpp)
+add_library(threefold_cli STATIC cli/cli_support.cpp cli/kernel_file_options.cpp cli/stereo_options.cpp)
 target_include_directories(threefold_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_cli PUBLIC threefold_runner CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE threefold_warnings)

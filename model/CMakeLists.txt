@@ -1,8 +1,26 @@
 # The model: clang-15 front end to LLVM IR with HLS-style transforms, and the Stratix V estimator.
 find_package(LLVM 15 REQUIRED CONFIG)
+# Debian splits clang's CMake targets over several packages; the one shared library is enough.
+find_library(THREEFOLD_CLANG_CPP NAMES clang-cpp PATHS ${LLVM_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+
+# The front end for the SDK's dialect: clang 15 in process (Debian's libclang-cpp15-dev).
+add_library(threefold_frontend STATIC
+  frontend/channel_lowering.cpp
+  frontend/debug_location.cpp
+  frontend/kernel_ir.cpp
+  frontend/sdk_frontend.cpp
+  frontend/sdk_hls.cpp
+  frontend/sdk_prelude.cpp
+)
+target_include_directories(threefold_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(threefold_frontend SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
+target_compile_definitions(threefold_frontend PUBLIC ${LLVM_DEFINITIONS_LIST}
+  PRIVATE THREEFOLD_CLANG_RESOURCE_DIR="${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}"
+          THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(threefold_frontend PUBLIC ${THREEFOLD_CLANG_CPP} LLVM fmt::fmt PRIVATE threefold_warnings)
 
 add_library(threefold_model STATIC
-  frontend/kernel_ir.cpp
+  estimator/channel_graph.cpp
   estimator/cost_model.cpp
   estimator/estimate.cpp
   estimator/design_estimate.cpp
@@ -13,7 +31,7 @@ target_include_directories(threefold_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(threefold_model SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(threefold_model PUBLIC ${LLVM_DEFINITIONS_LIST}
                            PRIVATE THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(threefold_model PUBLIC LLVM fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(threefold_model PUBLIC threefold_frontend LLVM fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE threefold_designs ${CMAKE_DL_LIBS} threefold_warnings)
 
 # The cycle model's runtime: timed kernel modules as SystemC threads on bounded FIFOs.
@@ -31,3 +49,13 @@ target_include_directories(threefold_cycle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(threefold_cycle PUBLIC SC_CPLUSPLUS=201703L)
 target_link_libraries(threefold_cycle PUBLIC threefold_model PkgConfig::SYSTEMC fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE threefold_warnings)
+
+# ---- begin: threefold_runtime: the channel runtime of the golden and ir builds --------------
+# Native kernel code calls tf_rt_channel (extern "C") for every channel operation; kernels run as
+# threads on unbounded FIFOs, with deadlock detection. A program that dlopen()s kernel modules
+# must export the symbol (ENABLE_EXPORTS on the executable) for them to bind to it.
+find_package(Threads REQUIRED)
+add_library(threefold_runtime STATIC runtime/thread_runtime.cpp)
+target_include_directories(threefold_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_runtime PUBLIC fmt::fmt Threads::Threads PRIVATE threefold_warnings)
+# ---- end: threefold_runtime -----------------------------------------------------------------

@@ -10,14 +10,13 @@ echo "== software reference on the bundled scene, one core, B = 2, D = 32"
 echo
 echo "== the seed designs on golden and pocl, bundled scene (one run each; the deadline scan dominates)"
 scene="$build_dir/scene"
-printf "%-10s %-7s %14s %14s   %s\n" design target "input rate" "display rate" "ran as"
+printf "%-10s %-7s %40s   %s\n" design target "speed (input events per wall second)" "ran as"
 for design in simple hostpipes combined channels; do
   for target in golden pocl; do
     out=$("$build_dir/threefold" run --design "$design" --target "$target" "$scene/left.dat" "$scene/right.dat")
-    input=$(sed -n 's/^  input rate *//p' <<<"$out")
-    display=$(sed -n 's/^  display rate *\([^(]*\).*/\1/p' <<<"$out")
+    speed=$(sed -n 's/^  simulator speed *\([^(]*\).*/\1/p' <<<"$out")
     mode=$(sed -n 's/^  ran as *//p' <<<"$out")
-    printf "%-10s %-7s %14s %14s   %s\n" "$design" "$target" "$input" "$display" "$mode"
+    printf "%-10s %-7s %40s   %s\n" "$design" "$target" "$speed" "$mode"
   done
 done
 echo
@@ -33,3 +32,13 @@ awk -v r="$ratio" 'BEGIN { exit !(r <= 3) }' || { echo "bench: the model is more
 echo
 echo "== RTL co-simulation speed, channels design, bundled scene (threefold-cosim, no model run)"
 "$build_dir/threefold-cosim" --no-model "$scene/left.dat" "$scene/right.dat" | grep -E "level events|speed"
+echo
+echo "== threefold check on a generated kernel file of 1,000+ lines (target < 1 s)"
+large="$build_dir/bench/chain_kernel.cl"
+mkdir -p "$(dirname "$large")"
+scripts/make_chain_kernel.sh 1000 "$large"
+start=$(date +%s.%N)
+"$build_dir/threefold" check "$large" > /dev/null
+end=$(date +%s.%N)
+awk -v s="$start" -v e="$end" -v n="$(wc -l < "$large")" \
+  'BEGIN { printf "check: %d lines in %.3f s (%s)\n", n, e - s, (e - s < 1) ? "target met" : "TARGET MISSED" }'

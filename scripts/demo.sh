@@ -35,3 +35,7 @@ done
 "$tf" run --design channels --target model --timeline "$out/channels_timeline.csv" \
   --timing-json "$out/channels_timing.json" --waves waveforms/channels.fst \
   "$scene/left.dat" "$scene/right.dat" | sed -n '/^timing/,$p'
+echo
+echo "== a kernel file in the Intel SDK's own syntax (threefold check, then its estimate)"
+"$tf" check tests/kernels/sdk/compute_units.cl --json "$out/check_compute_units.json"
+"$tf" estimate tests/kernels/sdk/compute_units.cl --brief

@@ -52,6 +52,10 @@ threefold_gtest(model_estimator_tests AREA model LABEL model TIMEOUT 120
   SOURCES unit/model/estimator_test.cpp
   LIBS threefold_model threefold_designs)
 
+threefold_gtest(frontend_tests AREA frontend LABEL unit TIMEOUT 120
+  SOURCES unit/frontend/sdk_frontend_test.cpp
+  LIBS threefold_model threefold_designs)
+
 threefold_gtest(model_ir_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/ir_equivalence_test.cpp
   LIBS threefold_runner)
@@ -116,3 +120,87 @@ add_dependencies(model_scene_tests bundled_scene)
 threefold_gtest(cycle_model_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/cycle_model_test.cpp
   LIBS threefold_cycle threefold_designs)
+
+# ---- begin: repeatable options take one value per occurrence --------------------------------
+# `-D`, `--board-set`, `--depth` (and `--targets`) before LEFT RIGHT must not swallow the files,
+# as aoc users write them; a bad value is a usage error, exit status 2. LEFT RIGHT are two DAT
+# files made from the nstlogo stereo text file (its left camera is camera 1).
+set(cli_pair_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_pair)
+set(cli_pair ${cli_pair_dir}/left.dat ${cli_pair_dir}/right.dat)
+file(MAKE_DIRECTORY ${cli_pair_dir})
+foreach(camera left right)
+  add_test(NAME cli/pair_${camera}
+           COMMAND threefold convert --left-camera 1 --sensor 128x128 --camera ${camera}
+                   ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt ${cli_pair_dir}/${camera}.dat)
+  set_tests_properties(cli/pair_${camera} PROPERTIES LABELS unit TIMEOUT 60 FIXTURES_SETUP cli_pair)
+endforeach()
+# Runs the command after `--` and fails unless it exits with status EXPECT.
+set(cli_exit_status_script ${CMAKE_CURRENT_BINARY_DIR}/check_exit_status.cmake)
+file(WRITE ${cli_exit_status_script} [=[
+set(command "")
+set(after FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+  if(after)
+    list(APPEND command "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(after TRUE)
+  endif()
+endforeach()
+execute_process(COMMAND ${command} RESULT_VARIABLE status)
+if(NOT "${status}" STREQUAL "${EXPECT}")
+  string(REPLACE ";" " " shown "${command}")
+  message(FATAL_ERROR "exit status ${status}, expected ${EXPECT}: ${shown}")
+endif()
+]=])
+# cli_option_test(NAME STATUS LABEL TIMEOUT ARGS...): `threefold ARGS... LEFT RIGHT` exits STATUS.
+function(cli_option_test name status label timeout)
+  add_test(NAME cli/${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -P ${cli_exit_status_script}
+                   -- $<TARGET_FILE:threefold> ${ARGN} ${cli_pair})
+  set_tests_properties(cli/${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+                       FIXTURES_REQUIRED cli_pair)
+endfunction()
+set(cli_run run --design channels --target golden)
+cli_option_test(define_before_inputs 0 unit 60 ${cli_run} -D SCAN_UNROLL=64 -DCA2P_DEPTH=8)
+cli_option_test(define_bad_value 2 unit 60 ${cli_run} -D notavalue)
+cli_option_test(board_set_before_inputs 0 unit 60 ${cli_run} --board-set pcie_latency_us=5)
+cli_option_test(board_set_bad_value 2 unit 60 ${cli_run} --board-set pcie_latency_us)
+cli_option_test(depth_before_inputs 0 unit 60 ${cli_run} --depth ca2p=8)
+cli_option_test(depth_bad_value 2 unit 60 ${cli_run} --depth ca2p=0)
+cli_option_test(targets_before_inputs 0 unit 60 verify --design simple --targets golden)
+cli_option_test(targets_bad_value 2 unit 60 verify --design simple --targets golden,bogus)
+# The model takes --board-set and --depth for real.
+set(cli_model run --design channels --target model)
+cli_option_test(board_set_before_inputs_model 0 model 300 ${cli_model}
+                --board-set pcie_latency_us=5 --board-set kernel_launch_us=10)
+cli_option_test(depth_before_inputs_model 0 model 300 ${cli_model} --depth ca2p=8)
+# ---- end: repeatable options take one value per occurrence ----------------------------------
+
+# ---- threefold check on our own kernels in the SDK's syntax: exit status and golden output ----
+# check_golden(NAME STATUS ARGS...): `threefold ARGS...` run in the source folder exits STATUS and
+# prints what tests/golden/NAME.txt holds.
+function(check_golden name status)
+  add_test(NAME cli/${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR}
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS unit TIMEOUT 60)
+endfunction()
+set(sdk_kernels tests/kernels/sdk)
+check_golden(check_compute_units 0 check ${sdk_kernels}/compute_units.cl)
+check_golden(check_dialect 0 check ${sdk_kernels}/dialect.cl)
+check_golden(check_defines_after_the_file 0 check ${sdk_kernels}/compute_units.cl -D CONSUMERS=2)
+check_golden(check_two_writers 1 check ${sdk_kernels}/two_writers.cl)
+check_golden(check_dynamic_index 1 check ${sdk_kernels}/dynamic_index.cl)
+check_golden(check_syntax_error 1 check ${sdk_kernels}/syntax_error.cl)
+check_golden(check_hdl_function 1 check ${sdk_kernels}/hdl_function.cl)
+check_golden(check_missing_file 1 check ${sdk_kernels}/no_such_kernel.cl)
+check_golden(check_bad_define 2 check ${sdk_kernels}/compute_units.cl -D =3)
+
+# ---- begin: the channel runtime of the golden and ir builds ---------------------------------
+threefold_gtest(runtime_tests AREA runtime LABEL unit
+  SOURCES unit/runtime/thread_runtime_test.cpp
+  LIBS threefold_runtime)
+# ---- end: the channel runtime of the golden and ir builds -----------------------------------

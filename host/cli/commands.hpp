@@ -18,5 +18,6 @@ void add_verify_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_depths_command(CLI::App& app);
+void add_check_command(CLI::App& app);
 
 }  // namespace threefold::cli

@@ -7,13 +7,17 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/kernel_file_options.hpp"
 #include "cli/stereo_options.hpp"
 #include "estimator/design_estimate.hpp"
+#include "frontend/sdk_hls.hpp"
 
 namespace threefold::cli {
 namespace {
 
 struct EstimateArgs {
+  std::filesystem::path kernel_file;  // a user's kernel file instead of --design
+  std::vector<std::filesystem::path> include_dirs;
   std::string design = "all";
   RunSpec spec;
   std::string cost_model = "stratixv";
@@ -175,7 +179,59 @@ void print_paper_comparison(const std::vector<DesignEstimate>& estimates) {
   fmt::print("  ({})\n", paper.at("source").get<std::string>());
 }
 
+// What the estimator does not price yet in a user's kernel file, one line each.
+std::vector<std::string> unpriced(const model::SdkProgram& program) {
+  std::vector<std::string> notes;
+  for (const model::KernelInfo& k : program.kernels) {
+    if (!k.single_work_item())
+      notes.push_back(fmt::format(
+          "{} ({}): an NDRange kernel, priced as one work-item's pipeline; work-item id logic, "
+          "work-group buffering for barriers{} are not priced yet",
+          k.name, k.location.str(), k.simd_work_items > 1 ? " and SIMD replication" : ""));
+    if (k.total_compute_units() > 1)
+      notes.push_back(
+          fmt::format("{} ({}): {} compute units priced as {} copies; their share of "
+                      "the global interconnect is not priced",
+                      k.name, k.location.str(), k.total_compute_units(), k.total_compute_units()));
+  }
+  for (const model::LoopPragma& p : program.loop_pragmas)
+    if (p.name != "ii" && p.name != "ivdep")
+      notes.push_back(fmt::format("#pragma {} at {}: recorded on its loop, not priced", p.name,
+                                  p.location.str()));
+  for (const model::MemoryAttributes& m : program.memories)
+    for (const auto& [name, values] : m.attributes)
+      notes.push_back(fmt::format("{} on {} at {}: read, not applied to the memory's banking yet",
+                                  name, m.variable, m.location.str()));
+  return notes;
+}
+
+void run_kernel_file_estimate(const EstimateArgs& args) {
+  model::SdkSource source{args.kernel_file, args.spec.config.extra_defines, args.include_dirs};
+  model::SdkModule module = compile_kernel_file(source);
+  try {
+    model::prepare_for_hls(module);
+  } catch (const model::FrontendError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    throw ExitStatus{1};
+  }
+  const DesignEstimate estimate =
+      model::estimate_sdk_module(args.kernel_file.stem().string(), *module.module, args.cost_model);
+  print_design(estimate, args.brief);
+  const std::vector<std::string> notes = unpriced(module.program);
+  if (!notes.empty()) {
+    fmt::print("\nnot priced yet:\n");
+    for (const std::string& n : notes) fmt::print("  {}\n", n);
+  }
+  if (!args.json.empty()) {
+    nlohmann::json json = to_json(estimate);
+    json["not_priced"] = notes;
+    std::ofstream(args.json) << json.dump(2) << "\n";
+    fmt::print("wrote {}\n", args.json.string());
+  }
+}
+
 void run_estimate(const EstimateArgs& args) {
+  if (!args.kernel_file.empty()) return run_kernel_file_estimate(args);
   std::vector<std::string> designs;
   if (args.design == "all")
     designs = {"simple", "hostpipes", "combined", "channels"};
@@ -209,7 +265,19 @@ void add_estimate_command(CLI::App& app) {
       "are data (model/data/*.json), each figure with its source.\n"
       "Examples:\n"
       "  threefold estimate --design all\n"
-      "  threefold estimate --design channels -D SCAN_UNROLL=160 --json channels.json");
+      "  threefold estimate --design channels -D SCAN_UNROLL=160 --json channels.json\n"
+      "  threefold estimate my_kernels.cl -D N=64 -I include/   (any kernel file; NDRange pricing\n"
+      "  is partial: what is not priced yet is listed)");
+  cmd->add_option("kernel", args->kernel_file,
+                  "A kernel file (.cl) in the Intel FPGA SDK's syntax, instead of --design");
+  cmd->add_option_function<std::vector<std::string>>(
+         "-I,--include",
+         [args](const std::vector<std::string>& dirs) {
+           for (const std::string& d : dirs) args->include_dirs.emplace_back(d);
+         },
+         "With a kernel file: a folder to search for #include files (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("DIR");
   cmd->add_option("--design", args->design, "A design, or all")
       ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
       ->default_str("all");

@@ -51,9 +51,14 @@ void run(RunArgs& args) {
   for (const auto& [channel, fill] : outcome.channel_max_fill)
     fmt::print("  channel {:<10} max fill {}\n", channel, fill);
   fmt::print("  wall time          {:.3f} ms\n", r.wall_s * 1e3);
-  fmt::print("  display rate       {} (disparity events per second of wall time)\n",
-             format_rate(double(r.counts.disparity_events) / r.wall_s));
-  fmt::print("  input rate         {}\n", format_rate(double(r.counts.input_events) / r.wall_s));
+  // How fast this program ran, per second of wall time; the modelled rates (display rate, input
+  // rate) are the timing report's, per modelled second.
+  std::string cycles_per_s;
+  if (outcome.timing)
+    cycles_per_s = fmt::format(", {:.2f} Mcycles/s (kernel clock cycles per wall second)",
+                               double(outcome.timing->total_cycles) / r.wall_s / 1e6);
+  fmt::print("  simulator speed    {} (input events per wall second){}\n",
+             format_rate(double(r.counts.input_events) / r.wall_s), cycles_per_s);
   if (outcome.timing) {
     const model::TimingReport& timing = *outcome.timing;
     fmt::print("{}", model::format_timing_report(timing));

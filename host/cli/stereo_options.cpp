@@ -30,8 +30,23 @@ std::pair<std::string, std::string> name_and_value(const char* option, const std
   return {item.substr(0, eq), item.substr(eq + 1)};
 }
 
+// --board-set NAME=VALUE with VALUE a non-negative number; the profile checks NAME when loaded.
+std::string board_assignment_error(const std::string& item) {
+  const auto eq = item.find('=');
+  double value = -1;
+  if (eq == std::string::npos || eq == 0 ||
+      !CLI::detail::lexical_cast(item.substr(eq + 1), value) || value < 0)
+    return "expected NAME=VALUE with VALUE a non-negative number, got '" + item + "'";
+  return {};
+}
+
 }  // namespace
 
+// The repeatable options (-D, --board-set, --depth) take exactly one value per occurrence
+// (allow_extra_args(false)), as aoc's -D does: a CLI11 vector option otherwise keeps taking
+// values up to the next option and swallows the LEFT RIGHT files after it
+// (`run -D SCAN_UNROLL=160 left.dat right.dat`). `-D N=V`, `-DN=V` and `--define=N=V` are each one
+// value; repeat the option for more.
 void add_kernel_options(CLI::App& command, RunSpec& spec) {
   command
       .add_option_function<std::vector<std::string>>(
@@ -42,8 +57,10 @@ void add_kernel_options(CLI::App& command, RunSpec& spec) {
               spec.config.extra_defines[name] = value;
             }
           },
-          "Kernel compile-time parameter NAME=VALUE (as for aoc); overrides the options below")
-      ->type_name("NAME=VALUE");
+          "Kernel compile-time parameter NAME=VALUE (as for aoc; repeatable, one per -D); "
+          "overrides the options below")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
   command
       .add_option("--unroll", spec.config.scan_unroll,
                   "Unroll factor of the deadline scan's x loop (default: the full width)")
@@ -75,8 +92,11 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
       ->default_str(model.board);
   command
       .add_option("--board-set", model.board_overrides,
-                  "Cycle model: override a profile figure, e.g. pcie_latency_us=5 (repeatable)")
-      ->type_name("NAME=VALUE");
+                  "Cycle model: override a profile figure, e.g. pcie_latency_us=5 (repeatable, "
+                  "one per --board-set)")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false)
+      ->check(board_assignment_error);
   command
       .add_option("--clock-mhz", model.clock_mhz,
                   "Cycle model: kernel clock (default: the estimator's fmax)")
@@ -95,8 +115,10 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
               model.depths[name] = depth;
             }
           },
-          "Cycle model: run a channel at depth N instead of its declared depth (repeatable)")
-      ->type_name("CHANNEL=N");
+          "Cycle model: run a channel at depth N instead of its declared depth (repeatable, one "
+          "per --depth)")
+      ->type_name("CHANNEL=N")
+      ->allow_extra_args(false);
   command.add_option("--waves", model.waves,
                      "Cycle model: write a waveform (.vcd, or .fst through GTKWave's vcd2fst) of "
                      "channel fills, kernel states and counters, and a GTKWave save file (.gtkw) "

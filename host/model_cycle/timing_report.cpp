@@ -47,7 +47,7 @@ std::string format_timing_report(const TimingReport& r) {
                    r.total_cycles);
   s += fmt::format("  display rate       {:.1f} kev/s (disparity events per modelled second)\n",
                    r.display_rate() / 1e3);
-  s += fmt::format("  input rate         {:.1f} kev/s\n",
+  s += fmt::format("  input rate         {:.1f} kev/s (input events per modelled second)\n",
                    r.total_cycles ? double(r.input_events) / r.modelled_s() / 1e3 : 0.0);
   s += fmt::format(
       "  kernel-only rate   {:.1f} kev/s (input events per second of kernel activity, "

@@ -5,18 +5,30 @@
 
 namespace threefold::model {
 
-DesignEstimate estimate_source(const std::filesystem::path& source, const std::string& name,
-                               const std::map<std::string, std::string>& defines,
-                               const std::string& cost_model) {
-  const auto data = model_data_dir();
+namespace {
+
+CostModel load_costs(const std::string& cost_model) {
   const std::filesystem::path costs_path =
       cost_model.find('/') != std::string::npos || cost_model.ends_with(".json")
           ? std::filesystem::path(cost_model)
-          : data / (cost_model + "_costs.json");
-  const CostModel costs = CostModel::load(costs_path);
-  const Device device = Device::load(data / "device_5SGXEA7N2F45C2.json");
+          : model_data_dir() / (cost_model + "_costs.json");
+  return CostModel::load(costs_path);
+}
+
+Device load_device() { return Device::load(model_data_dir() / "device_5SGXEA7N2F45C2.json"); }
+
+}  // namespace
+
+DesignEstimate estimate_source(const std::filesystem::path& source, const std::string& name,
+                               const std::map<std::string, std::string>& defines,
+                               const std::string& cost_model) {
   KernelIr ir = compile_kernel_ir(source, defines);
-  return estimate_module(name, *ir.module, costs, device);
+  return estimate_module(name, *ir.module, load_costs(cost_model), load_device());
+}
+
+DesignEstimate estimate_sdk_module(const std::string& name, llvm::Module& module,
+                                   const std::string& cost_model) {
+  return estimate_module(name, module, load_costs(cost_model), load_device());
 }
 
 DesignEstimate estimate_design(const std::string& design, const KernelConfig& config,

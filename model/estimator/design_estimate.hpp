@@ -14,4 +14,8 @@ DesignEstimate estimate_source(const std::filesystem::path& source, const std::s
                                const std::map<std::string, std::string>& defines,
                                const std::string& cost_model = "stratixv");
 
+// A user's kernel file, already through the SDK front end and prepare_for_hls().
+DesignEstimate estimate_sdk_module(const std::string& name, llvm::Module& module,
+                                   const std::string& cost_model = "stratixv");
+
 }  // namespace threefold::model

@@ -1,5 +1,7 @@
 #include "estimator/estimate.hpp"
 #include "estimator/ir_queries.hpp"
+#include "frontend/channel_lowering.hpp"
+#include "frontend/sdk_hls.hpp"
 
 #include <fmt/format.h>
 #include <llvm/ADT/Triple.h>
@@ -23,13 +25,6 @@
 #include <tuple>
 
 namespace threefold::model {
-
-std::string location_of(const llvm::DebugLoc& loc) {
-  if (!loc) return "?";
-  auto* scope = llvm::cast<llvm::DIScope>(loc.getScope());
-  return fmt::format("{}:{}", std::filesystem::path(scope->getFilename().str()).filename().string(),
-                     loc.getLine());
-}
 
 namespace {
 
@@ -113,6 +108,8 @@ std::string op_class(const llvm::Instruction& inst) {
   if (const llvm::Function* f = called(inst)) {
     if (f->getName() == channel_read_fn) return "channel_read";
     if (f->getName() == channel_write_fn) return "channel_write";
+    if (const auto op = channel_op_of(llvm::cast<llvm::CallInst>(inst)))
+      return *op == ChannelOp::read || *op == ChannelOp::read_nb ? "channel_read" : "channel_write";
     return "";
   }
   if (is_address_only(inst)) return "cast";
@@ -181,12 +178,32 @@ std::string op_class(const llvm::Instruction& inst) {
 
 namespace {
 
+// A loop property the front end attached (sdk_hls.hpp), with its value.
+std::optional<int64_t> loop_property(const llvm::Loop* loop, const char* name) {
+  const llvm::MDNode* id = loop->getLoopID();
+  if (!id) return std::nullopt;
+  for (unsigned i = 1; i < id->getNumOperands(); ++i) {
+    const auto* node = llvm::dyn_cast<llvm::MDNode>(id->getOperand(i).get());
+    if (!node || node->getNumOperands() == 0) continue;
+    const auto* text = llvm::dyn_cast<llvm::MDString>(node->getOperand(0).get());
+    if (!text || text->getString() != name) continue;
+    if (node->getNumOperands() < 2) return 0;
+    return llvm::mdconst::extract<llvm::ConstantInt>(node->getOperand(1))->getSExtValue();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+namespace {
+
 int operation_bits(const llvm::Instruction& inst, const llvm::DataLayout& layout) {
   if (llvm::isa<llvm::CmpInst>(inst)) return bits_of(inst.getOperand(0)->getType(), layout);
   if (auto* store = llvm::dyn_cast<llvm::StoreInst>(&inst))
     return bits_of(store->getValueOperand()->getType(), layout);
-  if (const llvm::Function* f = called(inst); f && f->getName() == channel_write_fn)
-    return bits_of(inst.getOperand(1)->getType(), layout);
+  if (op_class(inst) == "channel_write") return bits_of(inst.getOperand(1)->getType(), layout);
+  if (op_class(inst) == "channel_read" && inst.getType()->isStructTy())  // non-blocking
+    return bits_of(inst.getType()->getStructElementType(0), layout);
   return bits_of(inst.getType(), layout);
 }
 
@@ -360,8 +377,8 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
     bool channel = false;
     for (const llvm::Instruction* inst : s.order) {
       if (auto access = memory_access(*inst)) accesses[access->object].push_back(inst);
-      if (const llvm::Function* fn = called(*inst))
-        channel |= fn->getName() == channel_read_fn || fn->getName() == channel_write_fn;
+      const std::string cls = op_class(*inst);
+      channel |= cls == "channel_read" || cls == "channel_write";
     }
     for (const auto& [object, list] : accesses) {
       const llvm::SCEV* first_step = nullptr;
@@ -388,6 +405,10 @@ void analyse_loops(llvm::Function& f, llvm::LoopInfo& loops, llvm::DominatorTree
           }
         }
       }
+    }
+    if (const auto asked = loop_property(loop, loop_ii_metadata); asked && *asked > ii) {
+      ii = int(*asked);
+      reason = fmt::format("#pragma ii {}", ii);
     }
     if (channel && ii == 1) reason += "; channel operations may stall it";
     if (!loop->getSubLoops().empty()) reason += "; inner loops run serially inside each iteration";
@@ -597,8 +618,12 @@ DesignEstimate estimate_module(const std::string& design, llvm::Module& module,
           const std::string name = object_name(object, f);
           ChannelEstimate& c = channels[name];
           c.name = name;
-          if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(object);
-              global && global->hasInitializer())
+          auto* global = llvm::dyn_cast<llvm::GlobalVariable>(object);
+          if (global && global->getMetadata(channel_metadata))
+            c.depth = int(llvm::mdconst::extract<llvm::ConstantInt>(
+                              global->getMetadata(channel_metadata)->getOperand(0))
+                              ->getSExtValue());
+          else if (global && global->hasInitializer())
             if (auto* init = llvm::dyn_cast<llvm::ConstantStruct>(global->getInitializer()))
               c.depth = int(llvm::cast<llvm::ConstantInt>(init->getOperand(0))->getSExtValue());
           c.width_bits = operation_bits(inst, a.layout);

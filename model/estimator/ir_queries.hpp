@@ -2,6 +2,8 @@
 // Questions about kernel IR that the estimator and the cycle model's instrumentation both ask.
 #include <string>
 
+#include "frontend/debug_location.hpp"
+
 namespace llvm {
 class DebugLoc;
 class Instruction;
@@ -11,9 +13,6 @@ namespace threefold::model {
 
 inline constexpr const char* channel_read_fn = "tf_model_channel_read";
 inline constexpr const char* channel_write_fn = "tf_model_channel_write";
-
-// "file.cl:42" of an instruction's or loop's debug location, "?" without one.
-std::string location_of(const llvm::DebugLoc& loc);
 
 // The cost-table class of an instruction ("add", "local_load", "global_store",
 // "channel_read", ...); "" for what costs nothing (branches, debug info).

@@ -1,0 +1,130 @@
+// threefold check: a user's kernel file through the SDK front end and the static channel checks.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/kernel_file_options.hpp"
+#include "estimator/channel_graph.hpp"
+#include "frontend/sdk_hls.hpp"
+
+namespace threefold::cli {
+namespace {
+
+struct CheckOptions {
+  model::SdkSource source;
+  std::string json_path;
+};
+
+std::string kernel_kind(const model::KernelInfo& k) {
+  std::vector<std::string> parts;
+  if (k.autorun) parts.push_back("autorun");
+  parts.push_back(k.single_work_item() ? "single work-item" : "NDRange");
+  if (k.total_compute_units() > 1)
+    parts.push_back(fmt::format("{} compute units", k.total_compute_units()));
+  if (k.simd_work_items > 1) parts.push_back(fmt::format("SIMD {}", k.simd_work_items));
+  if (k.reqd_work_group_size)
+    parts.push_back(fmt::format("work-group {}", fmt::join(*k.reqd_work_group_size, "x")));
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+void run_check(const CheckOptions& options) {
+  model::SdkModule module = compile_kernel_file(options.source);
+  try {
+    model::prepare_for_hls(module);
+  } catch (const model::FrontendError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    throw ExitStatus{1};
+  }
+  const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
+  const model::SdkProgram& program = module.program;
+
+  fmt::print("{}: {} kernel{}, {} channel declaration{}\n", options.source.file.string(),
+             program.kernels.size(), program.kernels.size() == 1 ? "" : "s",
+             program.channels.size(), program.channels.size() == 1 ? "" : "s");
+  for (const model::KernelInfo& k : program.kernels)
+    fmt::print("  kernel  {:<24} {} ({})\n", k.name, k.location.str(), kernel_kind(k));
+  for (const model::ChannelInfo& c : program.channels) {
+    std::string shape = c.name;
+    for (uint64_t e : c.extents) shape += fmt::format("[{}]", e);
+    fmt::print("  channel {:<24} {} ({}, {} bytes, depth {}{})\n", shape, c.location.str(),
+               c.payload_type, c.payload_bytes, c.depth,
+               c.io ? fmt::format(", io(\"{}\")", *c.io) : "");
+  }
+  fmt::print("channel operations:\n");
+  for (const model::ChannelUse& u : graph.uses)
+    fmt::print("  {:<24} {:<20} {:<16} {}{}\n", u.kernel, u.operation, u.channel, u.location,
+               u.host_pipe ? " (host pipe)" : "");
+  std::vector<model::CheckFinding> findings = graph.findings;
+  // On the board, a function declared but defined nowhere is an HDL library function.
+  for (const model::ExternalFunction& f : program.external_functions)
+    findings.push_back(
+        {model::CheckFinding::Severity::error,
+         fmt::format("{}: {} is declared but defined nowhere: an HDL library function (an RTL "
+                     "block with an OpenCL declaration) needs a C model, and C models are not "
+                     "supported yet",
+                     f.location.str(), f.name)});
+  size_t errors = 0, warnings = 0;
+  for (const model::CheckFinding& f : findings) {
+    const bool is_error = f.severity == model::CheckFinding::Severity::error;
+    (is_error ? errors : warnings)++;
+    fmt::print(stderr, "{}: {}\n", is_error ? "error" : "warning", f.message);
+  }
+  fmt::print("check: {} error{}, {} warning{}\n", errors, errors == 1 ? "" : "s", warnings,
+             warnings == 1 ? "" : "s");
+
+  if (!options.json_path.empty()) {
+    nlohmann::json j;
+    j["file"] = options.source.file.string();
+    for (const model::KernelInfo& k : program.kernels)
+      j["kernels"].push_back({{"name", k.name},
+                              {"location", k.location.str()},
+                              {"autorun", k.autorun},
+                              {"single_work_item", k.single_work_item()},
+                              {"compute_units", k.total_compute_units()},
+                              {"simd_work_items", k.simd_work_items}});
+    for (const model::ChannelInfo& c : program.channels)
+      j["channels"].push_back({{"name", c.name},
+                               {"extents", c.extents},
+                               {"payload_type", c.payload_type},
+                               {"payload_bytes", c.payload_bytes},
+                               {"depth", c.depth},
+                               {"location", c.location.str()}});
+    for (const model::ChannelUse& u : graph.uses)
+      j["operations"].push_back({{"kernel", u.kernel},
+                                 {"operation", u.operation},
+                                 {"channel", u.channel},
+                                 {"location", u.location},
+                                 {"blocking", u.blocking},
+                                 {"host_pipe", u.host_pipe}});
+    for (const model::CheckFinding& f : findings)
+      j["findings"].push_back(
+          {{"severity", f.severity == model::CheckFinding::Severity::error ? "error" : "warning"},
+           {"message", f.message}});
+    j["errors"] = errors;
+    j["warnings"] = warnings;
+    std::ofstream(options.json_path) << j.dump(2) << "\n";
+  }
+  if (errors > 0) throw ExitStatus{1};
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* command = app.add_subcommand(
+      "check",
+      "Parse a kernel file in the Intel FPGA SDK's syntax and check its channels statically.\n"
+      "Each channel element needs exactly one writer kernel and one reader kernel (after\n"
+      "unrolling and compute-unit replication, as aoc builds them); channels never written or\n"
+      "never read are errors, a cycle in the channel graph a warning. Lists every channel\n"
+      "operation, blocking or not, with its line. Syntax and type errors are printed as a\n"
+      "compiler prints them. Exit status: 0 clean (warnings allowed), 1 on any error.\n"
+      "Example: threefold check my_kernels.cl -D N=64 -I include/");
+  add_kernel_file_options(*command, options->source);
+  command->add_option("--json", options->json_path, "Also write the findings as JSON to FILE");
+  command->callback([options] { run_check(*options); });
+}
+
+}  // namespace threefold::cli

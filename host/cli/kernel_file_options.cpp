@@ -1,0 +1,50 @@
+#include "cli/kernel_file_options.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+
+namespace threefold::cli {
+
+void add_kernel_file_options(CLI::App& command, model::SdkSource& source) {
+  command
+      .add_option("kernel", source.file, "The kernel file (.cl), in the Intel FPGA SDK's syntax")
+      ->required();
+  command
+      .add_option_function<std::vector<std::string>>(
+          "-D,--define",
+          [&source](const std::vector<std::string>& items) {
+            for (const std::string& item : items) {
+              if (item.empty() || item[0] == '=')
+                throw CLI::ValidationError("-D", "expected NAME or NAME=VALUE, got '" + item + "'");
+              const auto eq = item.find('=');
+              source.defines[item.substr(0, eq)] =
+                  eq == std::string::npos ? "1" : item.substr(eq + 1);
+            }
+          },
+          "A macro for the kernel, NAME or NAME=VALUE, as aoc takes it (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("NAME[=VALUE]");
+  command
+      .add_option_function<std::vector<std::string>>(
+          "-I,--include",
+          [&source](const std::vector<std::string>& items) {
+            for (const std::string& item : items) source.include_dirs.emplace_back(item);
+          },
+          "A folder to search for #include files (repeatable; the kernel's folder comes first)")
+      ->allow_extra_args(false)
+      ->type_name("DIR");
+}
+
+model::SdkModule compile_kernel_file(const model::SdkSource& source) {
+  try {
+    model::SdkModule module = model::compile_sdk_source(source);
+    if (!module.warnings.empty()) fmt::print(stderr, "{}", module.warnings);
+    return module;
+  } catch (const model::FrontendError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    throw ExitStatus{1};
+  }
+}
+
+}  // namespace threefold::cli

@@ -1,0 +1,16 @@
+#pragma once
+// The options of commands that take a user's kernel file as aoc does: the file, -D NAME[=VALUE]
+// and -I DIR, each one value per occurrence, before or after the file.
+#include <CLI/CLI.hpp>
+
+#include "frontend/sdk_frontend.hpp"
+
+namespace threefold::cli {
+
+void add_kernel_file_options(CLI::App& command, model::SdkSource& source);
+
+// Compiles the file and prints clang's warnings to stderr; a FrontendError is printed as the
+// compiler-style text and ends the command with status 1.
+model::SdkModule compile_kernel_file(const model::SdkSource& source);
+
+}  // namespace threefold::cli

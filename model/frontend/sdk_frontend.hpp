@@ -1,0 +1,53 @@
+#pragma once
+// The front end for users' kernels in the Intel FPGA SDK's own dialect (DESIGN 7): clang 15 in
+// process, with the SDK's attributes registered (read, never dropped), its loop pragmas
+// recorded, its channel built-ins mapped by a prelude, and compiler-style diagnostics.
+// The result is SPIR IR at -O0 (no HLS transformation yet) plus what the file declares.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "frontend/sdk_program.hpp"
+
+namespace llvm {
+class LLVMContext;
+class Module;
+}  // namespace llvm
+
+namespace threefold::model {
+
+struct SdkSource {
+  std::filesystem::path file;
+  std::map<std::string, std::string> defines;  // -D NAME=VALUE as aoc takes them
+  std::vector<std::filesystem::path> include_dirs;
+};
+
+// A syntax or type error, or a construct not supported yet: `what()` is the compiler-style
+// text (file:line:col: error: ...), ready to print.
+class FrontendError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SdkModule {
+  std::unique_ptr<llvm::LLVMContext> context;
+  std::unique_ptr<llvm::Module> module;
+  SdkProgram program;
+  std::string warnings;  // clang's warnings, compiler-style (empty when clean)
+  SdkModule();
+  SdkModule(SdkModule&&) noexcept;
+  SdkModule& operator=(SdkModule&&) noexcept;
+  ~SdkModule();
+};
+
+// Parses and lowers `source`; throws FrontendError on any error in the user's file.
+SdkModule compile_sdk_source(const SdkSource& source);
+
+// A stable digest of everything a build of `source` depends on (the file, what it includes
+// from its own folder and the include folders, the defines): for caches.
+uint64_t sdk_source_hash(const SdkSource& source, uint64_t seed);
+
+}  // namespace threefold::model

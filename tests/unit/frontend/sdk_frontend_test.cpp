@@ -1,0 +1,180 @@
+// The SDK front end on our own kernels in the SDK's syntax: what it reads from each construct,
+// and the static channel checks after compute-unit replication and unrolling.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <llvm/IR/Module.h>
+
+#include <algorithm>
+
+#include "estimator/channel_graph.hpp"
+#include "estimator/design_estimate.hpp"
+#include "frontend/sdk_frontend.hpp"
+#include "frontend/sdk_hls.hpp"
+#include "support/test_files.hpp"
+
+namespace threefold::model {
+namespace {
+
+std::filesystem::path sdk_kernel(const char* name) {
+  return threefold::test::source_dir() / "tests" / "kernels" / "sdk" / name;
+}
+
+SdkModule compile(const char* name, std::map<std::string, std::string> defines = {}) {
+  return compile_sdk_source({sdk_kernel(name), std::move(defines), {}});
+}
+
+std::vector<std::string> uses_of(const ChannelGraph& graph, const std::string& kernel) {
+  std::vector<std::string> found;
+  for (const ChannelUse& u : graph.uses)
+    if (u.kernel == kernel) found.push_back(u.operation + " " + u.channel);
+  return found;
+}
+
+TEST(SdkFrontend, ReadsEveryKernelAttribute) {
+  const SdkModule m = compile("dialect.cl");
+  const SdkProgram& p = m.program;
+  ASSERT_EQ(p.kernels.size(), 7u);
+  const KernelInfo* stage = p.kernel("stage");
+  ASSERT_NE(stage, nullptr);
+  EXPECT_TRUE(stage->autorun);
+  EXPECT_EQ(stage->max_global_work_dim, 0);
+  EXPECT_TRUE(p.kernel("vector_source")->task);  // __attribute((task)), one underscore
+  const KernelInfo* scale = p.kernel("scale");
+  EXPECT_FALSE(scale->single_work_item());
+  EXPECT_EQ(scale->simd_work_items, 4);
+  ASSERT_TRUE(scale->reqd_work_group_size);
+  EXPECT_EQ(*scale->reqd_work_group_size, (std::vector<uint64_t>{64, 1, 1}));
+  const KernelInfo* loopback = p.kernel("loopback");
+  ASSERT_EQ(loopback->params.size(), 3u);
+  EXPECT_EQ(loopback->params[0].kind, KernelParam::Kind::pipe);
+  EXPECT_TRUE(loopback->params[0].host_pipe);
+  EXPECT_TRUE(loopback->params[0].read_only_pipe);
+  EXPECT_FALSE(loopback->params[1].read_only_pipe);
+  EXPECT_EQ(loopback->params[0].pointee_bytes, 16u);
+  EXPECT_EQ(loopback->params[2].kind, KernelParam::Kind::scalar);
+  EXPECT_EQ(p.kernel("poller")->params[0].kind, KernelParam::Kind::global_pointer);
+  EXPECT_EQ(p.kernel("poller")->params[0].pointee_bytes, 4u);
+}
+
+TEST(SdkFrontend, ReadsChannelsWithTheirPayloadsDepthsAndIo) {
+  const SdkModule m = compile("dialect.cl");
+  const SdkProgram& p = m.program;
+  ASSERT_EQ(p.channels.size(), 5u);
+  EXPECT_EQ(p.channel("samples")->payload_bytes, 8u);  // a struct payload
+  EXPECT_EQ(p.channel("samples")->depth, 4);
+  EXPECT_EQ(p.channel("vectors")->payload_bytes, 16u);  // float4
+  EXPECT_EQ(p.channel("vectors")->depth, 0);            // no depth given
+  EXPECT_EQ(p.channel("wide")->payload_bytes, 32u);     // int8
+  EXPECT_EQ(p.channel("sensor_in")->io, "sensor0");
+  EXPECT_EQ(p.channel("polled")->extents, (std::vector<uint64_t>{2}));
+  EXPECT_EQ(p.channel("polled")->element_name(1), "polled[1]");
+  EXPECT_EQ(p.channel("polled")->location.line, 14u);
+}
+
+TEST(SdkFrontend, ReadsLoopPragmasAndMemoryAttributes) {
+  const SdkModule m = compile("dialect.cl");
+  const SdkProgram& p = m.program;
+  std::vector<std::string> pragmas;
+  for (const LoopPragma& l : p.loop_pragmas)
+    pragmas.push_back(fmt::format("{}@{}={}", l.name, l.location.line, l.value.value_or(-1)));
+  EXPECT_EQ(pragmas, (std::vector<std::string>{"ii@38=2", "ivdep@49=-1"}));
+  const auto banked =
+      std::find_if(p.memories.begin(), p.memories.end(),
+                   [](const MemoryAttributes& a) { return a.variable == "banked"; });
+  ASSERT_NE(banked, p.memories.end());
+  EXPECT_EQ(banked->attributes.at("numbanks"), (std::vector<int64_t>{4}));
+  EXPECT_EQ(banked->attributes.at("bankwidth"), (std::vector<int64_t>{4}));
+}
+
+TEST(SdkFrontend, ChecksEveryOperationOfTheDialect) {
+  SdkModule m = compile("dialect.cl");
+  prepare_for_hls(m);
+  const ChannelGraph graph = check_channels(*m.module, m.program);
+  EXPECT_FALSE(graph.has_errors());
+  EXPECT_EQ(uses_of(graph, "poller"),
+            (std::vector<std::string>{"non-blocking read polled[0]", "read vectors", "read wide",
+                                      "read samples"}));
+  EXPECT_EQ(uses_of(graph, "feeder"),
+            (std::vector<std::string>{"non-blocking write polled[0]", "write polled[1]"}));
+  EXPECT_EQ(uses_of(graph, "loopback"),
+            (std::vector<std::string>{"read from_host", "write to_host"}));
+}
+
+TEST(SdkFrontend, ReplicatesComputeUnitsWithTheirOwnChannel) {
+  SdkModule m = compile("compute_units.cl");
+  prepare_for_hls(m);
+  const ChannelGraph graph = check_channels(*m.module, m.program);
+  EXPECT_FALSE(graph.has_errors());
+  EXPECT_EQ(uses_of(graph, "producer"),
+            (std::vector<std::string>{"write work[0]", "write work[1]", "write work[2]",
+                                      "write work[3]"}));
+  for (int c = 0; c < 4; ++c)
+    EXPECT_EQ(uses_of(graph, fmt::format("consumer[{}]", c)),
+              (std::vector<std::string>{fmt::format("read work[{}]", c)}));
+  EXPECT_TRUE(m.module->getFunction("consumer.cu3"));
+  EXPECT_FALSE(m.module->getFunction("consumer"));
+}
+
+TEST(SdkFrontend, RefusesAChannelWithTwoWritersNamingBothLines) {
+  SdkModule m = compile("two_writers.cl");
+  prepare_for_hls(m);
+  const ChannelGraph graph = check_channels(*m.module, m.program);
+  ASSERT_TRUE(graph.has_errors());
+  ASSERT_EQ(graph.findings.size(), 1u);
+  EXPECT_EQ(graph.findings[0].message,
+            "channel shared_link (declared at two_writers.cl:4) is written by 2 kernels: "
+            "first_writer at two_writers.cl:8; second_writer at "
+            "two_writers.cl:13; a channel needs exactly one writer kernel");
+}
+
+TEST(SdkFrontend, RefusesAChannelIndexUnknownAtCompileTime) {
+  SdkModule m = compile("dynamic_index.cl");
+  prepare_for_hls(m);
+  const ChannelGraph graph = check_channels(*m.module, m.program);
+  ASSERT_TRUE(graph.has_errors());
+  EXPECT_NE(graph.findings[0].message.find("dynamic_index.cl:8: channel array lanes is indexed by "
+                                           "a value not known at compile time in kernel picker"),
+            std::string::npos)
+      << graph.findings[0].message;
+}
+
+TEST(SdkFrontend, PrintsSyntaxErrorsAsACompilerDoes) {
+  try {
+    compile("syntax_error.cl");
+    FAIL() << "no error";
+  } catch (const FrontendError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind(sdk_kernel("syntax_error.cl").string() +
+                             ":8:39: error: expected ';' at end of declaration",
+                         0),
+              0u)
+        << text;
+  }
+}
+
+TEST(SdkFrontend, ReadsDefinesAsAocTakesThem) {
+  const SdkModule m = compile("compute_units.cl", {{"CONSUMERS", "2"}});
+  EXPECT_EQ(m.program.channel("work")->extents, (std::vector<uint64_t>{2}));
+}
+
+TEST(SdkFrontend, RecordsFunctionsDeclaredButNotDefined) {
+  const SdkModule m = compile("hdl_function.cl");
+  ASSERT_EQ(m.program.external_functions.size(), 1u);
+  EXPECT_EQ(m.program.external_functions[0].name, "my_rtl_popcount");
+  EXPECT_EQ(m.program.external_functions[0].location.line, 4u);
+}
+
+TEST(SdkFrontend, HonoursPragmaIiInTheEstimate) {
+  SdkModule m = compile("dialect.cl");
+  prepare_for_hls(m);
+  const DesignEstimate estimate = estimate_sdk_module("dialect", *m.module);
+  const auto k = std::find_if(estimate.kernels.begin(), estimate.kernels.end(),
+                              [](const KernelEstimate& e) { return e.name == "vector_source"; });
+  ASSERT_NE(k, estimate.kernels.end());
+  ASSERT_EQ(k->loops.size(), 1u);
+  EXPECT_EQ(k->loops[0].ii, 2);
+  EXPECT_EQ(k->loops[0].ii_reason, "#pragma ii 2");
+}
+
+}  // namespace
+}  // namespace threefold::model
