@@ -1,5 +1,5 @@
-# Runs the command after `--` in DIR, expects exit status EXPECT, and compares what it printed
-# (stdout, then stderr) with the golden file GOLDEN.
+# Runs the command after `--` in DIR (default: here), expects exit status EXPECT and, when GOLDEN
+# is given, compares what it printed (stdout, then stderr) with that golden file.
 # Update a golden with: THREEFOLD_UPDATE_GOLDEN=1 ctest -R <test>
 set(command "")
 set(after FALSE)
@@ -11,12 +11,21 @@ foreach(i RANGE ${last})
     set(after TRUE)
   endif()
 endforeach()
+if(NOT DIR)
+  set(DIR ".")
+endif()
 execute_process(COMMAND ${command} WORKING_DIRECTORY "${DIR}" OUTPUT_VARIABLE out
                 ERROR_VARIABLE err RESULT_VARIABLE status)
 list(POP_FRONT command program)
 get_filename_component(program "${program}" NAME)
 string(REPLACE ";" " " shown "${program} ${command}")
 set(actual "$ ${shown}\n${out}${err}exit status ${status}\n")
+if(NOT GOLDEN)
+  if(NOT "${status}" STREQUAL "${EXPECT}")
+    message(FATAL_ERROR "exit status ${status}, expected ${EXPECT}: ${shown}\n${out}${err}")
+  endif()
+  return()
+endif()
 if(DEFINED ENV{THREEFOLD_UPDATE_GOLDEN})
   file(WRITE "${GOLDEN}" "${actual}")
   message(STATUS "updated ${GOLDEN}")
