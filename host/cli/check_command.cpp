@@ -7,7 +7,6 @@
 #include "cli/commands.hpp"
 #include "cli/kernel_file_options.hpp"
 #include "estimator/channel_graph.hpp"
-#include "frontend/sdk_hls.hpp"
 
 namespace threefold::cli {
 namespace {
@@ -31,12 +30,6 @@ std::string kernel_kind(const model::KernelInfo& k) {
 
 void run_check(const CheckOptions& options) {
   model::SdkModule module = compile_kernel_file(options.source);
-  try {
-    model::prepare_for_hls(module);
-  } catch (const model::FrontendError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    throw ExitStatus{1};
-  }
   const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
   const model::SdkProgram& program = module.program;
 

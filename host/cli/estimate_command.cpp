@@ -10,7 +10,6 @@
 #include "cli/kernel_file_options.hpp"
 #include "cli/stereo_options.hpp"
 #include "estimator/design_estimate.hpp"
-#include "frontend/sdk_hls.hpp"
 
 namespace threefold::cli {
 namespace {
@@ -208,12 +207,6 @@ std::vector<std::string> unpriced(const model::SdkProgram& program) {
 void run_kernel_file_estimate(const EstimateArgs& args) {
   model::SdkSource source{args.kernel_file, args.spec.config.extra_defines, args.include_dirs};
   model::SdkModule module = compile_kernel_file(source);
-  try {
-    model::prepare_for_hls(module);
-  } catch (const model::FrontendError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    throw ExitStatus{1};
-  }
   const DesignEstimate estimate =
       model::estimate_sdk_module(args.kernel_file.stem().string(), *module.module, args.cost_model);
   print_design(estimate, args.brief);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "frontend/sdk_hls.hpp"
 
 namespace threefold::cli {
 
@@ -40,6 +41,7 @@ model::SdkModule compile_kernel_file(const model::SdkSource& source) {
   try {
     model::SdkModule module = model::compile_sdk_source(source);
     if (!module.warnings.empty()) fmt::print(stderr, "{}", module.warnings);
+    model::prepare_for_hls(module);
     return module;
   } catch (const model::FrontendError& e) {
     fmt::print(stderr, "{}\n", e.what());

@@ -9,8 +9,9 @@ namespace threefold::cli {
 
 void add_kernel_file_options(CLI::App& command, model::SdkSource& source);
 
-// Compiles the file and prints clang's warnings to stderr; a FrontendError is printed as the
-// compiler-style text and ends the command with status 1.
+// Compiles the file and readies it for the estimator (model::prepare_for_hls), printing clang's
+// warnings to stderr; a FrontendError is printed as the compiler-style text and ends the command
+// with status 1.
 model::SdkModule compile_kernel_file(const model::SdkSource& source);
 
 }  // namespace threefold::cli

@@ -25,7 +25,6 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
-#include <set>
 
 #include "frontend/channel_lowering.hpp"
 #include "frontend/sdk_prelude.hpp"
@@ -627,36 +626,6 @@ SdkModule compile_sdk_source(const SdkSource& source) {
   result.warnings = attempt.diagnostics;
   lower_channel_calls(*result.module, result.program);
   return result;
-}
-
-uint64_t sdk_source_hash(const SdkSource& source, uint64_t seed) {
-  uint64_t hash = seed;
-  auto mix = [&](const std::string& text) {
-    for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
-    hash = (hash ^ 0xff) * 1099511628211ull;
-  };
-  mix(sdk_prelude_text);
-  mix(source.file.string());
-  for (const auto& [name, value] : source.defines) mix(name + "=" + value);
-  // The kernel file, and every file beside it or in an include folder that it could include.
-  std::vector<std::filesystem::path> dirs{source.file.parent_path()};
-  dirs.insert(dirs.end(), source.include_dirs.begin(), source.include_dirs.end());
-  std::set<std::filesystem::path> files{source.file};
-  for (const auto& dir : dirs) {
-    std::error_code error;
-    for (const auto& entry : std::filesystem::directory_iterator(dir.empty() ? "." : dir, error)) {
-      const auto ext = entry.path().extension();
-      if (entry.is_regular_file() &&
-          (ext == ".h" || ext == ".cl" || ext == ".hpp" || ext == ".clh"))
-        files.insert(entry.path());
-    }
-  }
-  for (const auto& file : files) {
-    mix(file.string());
-    std::ifstream in(file, std::ios::binary);
-    mix({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
-  }
-  return hash;
 }
 
 }  // namespace threefold::model

@@ -46,8 +46,4 @@ struct SdkModule {
 // Parses and lowers `source`; throws FrontendError on any error in the user's file.
 SdkModule compile_sdk_source(const SdkSource& source);
 
-// A stable digest of everything a build of `source` depends on (the file, what it includes
-// from its own folder and the include folders, the defines): for caches.
-uint64_t sdk_source_hash(const SdkSource& source, uint64_t seed);
-
 }  // namespace threefold::model
