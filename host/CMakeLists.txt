@@ -1,3 +1,15 @@
+# The lowest layer: source and cache folders, the one content hash, the one file reader, the one
+# build-cache-and-load mechanism of native code.
+add_library(threefold_support STATIC
+  support/content_hash.cpp
+  support/shared_object.cpp
+  support/source_paths.cpp
+  support/text_file.cpp
+)
+target_include_directories(threefold_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(threefold_support PRIVATE THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(threefold_support PUBLIC fmt::fmt PRIVATE ${CMAKE_DL_LIBS} threefold_warnings)
+
 # Event-stream I/O: the library every other part of threefold reads and writes events with.
 add_library(threefold_io STATIC
   io/byte_source.cpp
@@ -47,8 +59,9 @@ add_executable(threefold
   cli/info_command.cpp
   cli/run_command.cpp
   cli/sim_command.cpp
+  cli/testbench_commands.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_cli threefold_io threefold_stereo threefold_sim threefold_runner
+target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_runner
                                         threefold_model CLI11::CLI11 nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -63,14 +76,13 @@ add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
 
 # The seed designs' host programs and their golden backend (kernels compiled as C++ at run time).
 add_library(threefold_designs STATIC
-  designs/design_kernels.cpp
+  backends/design_kernels.cpp
   designs/seed_designs.cpp
   golden/golden_kernels.cpp
   golden/golden_library.cpp
 )
 target_include_directories(threefold_designs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(threefold_designs PUBLIC threefold_stereo PRIVATE ${CMAKE_DL_LIBS} threefold_warnings)
-target_compile_definitions(threefold_designs PRIVATE THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(threefold_designs PUBLIC threefold_stereo threefold_support PRIVATE threefold_warnings)
 
 # The PoCL backend: the same kernel files built by the OpenCL runtime.
 add_library(threefold_pocl STATIC pocl/opencl_device.cpp pocl/opencl_error.cpp pocl/pocl_kernels.cpp)
@@ -85,6 +97,13 @@ add_library(threefold_runner STATIC
   model_cycle/timing_report.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle
+                      PRIVATE threefold_warnings)
+
+# Users' kernel files behind the launch seam (backends/kernel_backend.hpp): golden and ir on the
+# thread runtime, the cycle model.
+add_library(threefold_sdk_backends STATIC golden/sdk_golden_backend.cpp model_cycle/sdk_model_backend.cpp)
+target_include_directories(threefold_sdk_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_sdk_backends PUBLIC threefold_model threefold_runtime threefold_cycle
                       PRIVATE threefold_warnings)
 
 # The options and helpers every command-line program shares (threefold, threefold-cosim).

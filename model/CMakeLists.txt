@@ -15,9 +15,8 @@ add_library(threefold_frontend STATIC
 target_include_directories(threefold_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(threefold_frontend SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_compile_definitions(threefold_frontend PUBLIC ${LLVM_DEFINITIONS_LIST}
-  PRIVATE THREEFOLD_CLANG_RESOURCE_DIR="${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}"
-          THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(threefold_frontend PUBLIC ${THREEFOLD_CLANG_CPP} LLVM fmt::fmt PRIVATE threefold_warnings)
+  PRIVATE THREEFOLD_CLANG_RESOURCE_DIR="${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}")
+target_link_libraries(threefold_frontend PUBLIC ${THREEFOLD_CLANG_CPP} LLVM fmt::fmt threefold_support PRIVATE threefold_warnings)
 
 add_library(threefold_model STATIC
   estimator/channel_graph.cpp
@@ -25,14 +24,14 @@ add_library(threefold_model STATIC
   estimator/estimate.cpp
   estimator/design_estimate.cpp
   native/native_module.cpp
-  cycle/instrument.cpp
+  native/sdk_native_build.cpp
+  native/instrument.cpp
 )
 target_include_directories(threefold_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(threefold_model SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
-target_compile_definitions(threefold_model PUBLIC ${LLVM_DEFINITIONS_LIST}
-                           PRIVATE THREEFOLD_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(threefold_model PUBLIC ${LLVM_DEFINITIONS_LIST})
 target_link_libraries(threefold_model PUBLIC threefold_frontend LLVM fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE threefold_designs ${CMAKE_DL_LIBS} threefold_warnings)
+                      PRIVATE threefold_warnings)
 
 # The cycle model's runtime: timed kernel modules as SystemC threads on bounded FIFOs.
 # Debian's SystemC 2.3.4 is built as C++17; SC_CPLUSPLUS makes its headers agree with it.
@@ -55,7 +54,7 @@ target_link_libraries(threefold_cycle PUBLIC threefold_model PkgConfig::SYSTEMC 
 # threads on unbounded FIFOs, with deadlock detection. A program that dlopen()s kernel modules
 # must export the symbol (ENABLE_EXPORTS on the executable) for them to bind to it.
 find_package(Threads REQUIRED)
-add_library(threefold_runtime STATIC runtime/thread_runtime.cpp)
+add_library(threefold_runtime STATIC runtime/thread_runtime.cpp runtime/work_item_executor.cpp)
 target_include_directories(threefold_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_runtime PUBLIC fmt::fmt Threads::Threads PRIVATE threefold_warnings)
 # ---- end: threefold_runtime -----------------------------------------------------------------

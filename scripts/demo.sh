@@ -39,3 +39,6 @@ echo
 echo "== a kernel file in the Intel SDK's own syntax (threefold check, then its estimate)"
 "$tf" check tests/kernels/sdk/compute_units.cl --json "$out/check_compute_units.json"
 "$tf" estimate tests/kernels/sdk/compute_units.cl --brief
+echo
+echo "== the same kernel file driven by a testbench file on golden, ir and the cycle model"
+"$tf" verify --testbench tests/testbenches/compute_units.yaml

@@ -1,3 +1,17 @@
+# Testbench files (DESIGN 7): YAML files that drive users' kernels without C++ (file/).
+find_package(yaml-cpp REQUIRED)
+add_library(threefold_testbench_file STATIC file/testbench_file.cpp file/section_reader.cpp
+            file/buffer_section.cpp file/buffer_fill.cpp file/element_type.cpp
+            file/program_check.cpp)
+target_include_directories(threefold_testbench_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_testbench_file PUBLIC threefold_io threefold_frontend fmt::fmt
+                      PRIVATE yaml-cpp threefold_warnings)
+
+# A testbench file's host program through the launch seam, on any backend.
+add_library(threefold_testbench_runner STATIC runner/testbench_run.cpp)
+target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file threefold_sdk_backends
+                      PRIVATE threefold_warnings)
+
 # The three-way testbench: every seed design on golden, pocl and the cycle model over the same
 # recordings, through `threefold verify` as a user runs it. Passing means bit-identical outputs
 # on every build; on the bundled scene the model must also give the paper's order of display

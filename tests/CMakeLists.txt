@@ -183,6 +183,42 @@ check_golden(check_bad_define 2 check ${sdk_kernels}/compute_units.cl -D =3)
 
 # ---- begin: the channel runtime of the golden and ir builds ---------------------------------
 threefold_gtest(runtime_tests AREA runtime LABEL unit
-  SOURCES unit/runtime/thread_runtime_test.cpp
+  SOURCES unit/runtime/thread_runtime_test.cpp unit/runtime/work_item_executor_test.cpp
   LIBS threefold_runtime)
 # ---- end: the channel runtime of the golden and ir builds -----------------------------------
+
+# ---- begin: testbench files (DESIGN 7) -------------------------------------------------------
+threefold_gtest(testbench_file_tests AREA testbench LABEL unit
+  SOURCES unit/testbench/testbench_file_test.cpp
+  LIBS threefold_testbench_file)
+# ---- end: testbench files --------------------------------------------------------------------
+
+# ---- users' kernels, one per construct, through testbench files on golden, ir and the model ----
+# Each verify prints only what does not depend on the machine (modelled cycles, model FIFO fills,
+# buffer hashes, the verdict): the golden file pins all of it; the exit status is the verdict's.
+function(testbench_golden name status)
+  add_test(NAME testbench/sdk_${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR}
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_${name}.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold> verify --testbench tests/testbenches/${name}.yaml
+                      --timeout 30)
+  set_tests_properties(testbench/sdk_${name} PROPERTIES LABELS model TIMEOUT 120)
+endfunction()
+foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
+             host_pipe_loopback ii_two vector_channels)
+  testbench_golden(${name} 0)
+endforeach()
+testbench_golden(autorun_deadlock 4)
+# DESIGN 8: no folder includes from a layer above it.
+add_test(NAME layers/no_upward_include
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_layers.cmake)
+set_tests_properties(layers/no_upward_include PROPERTIES LABELS unit TIMEOUT 30)
+# The same deadlock found by the cycle model, naming both autorun kernels and their lines.
+add_test(NAME testbench/sdk_autorun_deadlock_model
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=4 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_autorun_deadlock_model.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/autorun_deadlock.yaml
+                    --target model)
+set_tests_properties(testbench/sdk_autorun_deadlock_model PROPERTIES LABELS model TIMEOUT 120)

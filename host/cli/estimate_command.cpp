@@ -233,7 +233,7 @@ void run_estimate(const EstimateArgs& args) {
   std::vector<DesignEstimate> estimates;
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
-    estimates.push_back(model::estimate_design(design, args.spec.config, args.cost_model));
+    estimates.push_back(model::estimate_design(design, args.spec.config.defines(), args.cost_model));
     print_design(estimates.back(), args.brief);
     fmt::print("\n");
     json.push_back(to_json(estimates.back()));

@@ -7,6 +7,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/stereo_options.hpp"
+#include "cli/testbench_commands.hpp"
 #include "stereo/disparity_io.hpp"
 
 namespace threefold::cli {
@@ -19,9 +20,19 @@ struct RunArgs {
   std::filesystem::path timeline_csv, timing_json;
   RunSpec spec;
   ReadOptions read;
+  TestbenchCommand testbench;
 };
 
 void run(RunArgs& args) {
+  if (!args.testbench.testbench.empty()) {
+    if (!args.inputs.empty())
+      throw CLI::ValidationError("--testbench", "give a testbench file or LEFT RIGHT, not both");
+    args.testbench.targets = {args.target};
+    run_testbench_command(args.testbench, false);
+    return;
+  }
+  if (args.inputs.empty())
+    throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
   const auto recording = load_stereo_recording(args.inputs, args.read);
   adopt_sensor_size(recording, args.spec.config.params);
   args.spec.target = *parse_target(args.target);
@@ -95,10 +106,12 @@ void add_run_command(CLI::App& app) {
       "  threefold run --design channels --target pocl scene/left.dat scene/right.dat\n"
       "  threefold run --design channels --target model --waves waves/channels.vcd \\\n"
       "      --timeline channels_timeline.csv scene/left.dat scene/right.dat\n"
-      "  threefold run --design simple --unroll 40 --left-camera 1 --sensor 128x128 nstlogo.txt");
+      "  threefold run --design simple --unroll 40 --left-camera 1 --sensor 128x128 nstlogo.txt\n"
+      "Your own kernels: a testbench file (YAML, see testbench/README_testbench_files.md) names\n"
+      "the kernel file, its buffers and launches:\n"
+      "  threefold run --testbench tests/testbenches/compute_units.yaml --target model");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
-      ->required()
-      ->expected(1, 2)
+      ->expected(0, 2)
       ->check(CLI::ExistingFile);
   args->spec.design = "software";
   cmd->add_option("--design", args->spec.design, "Design to run")
@@ -107,6 +120,14 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
       ->check(CLI::IsMember({"golden", "pocl", "model", "ir"}))
       ->default_str("golden");
+  cmd->add_option("--testbench", args->testbench.testbench,
+                  "A testbench file: run its kernels (golden, ir or model) instead of a design")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--timeout", args->testbench.timeout_s,
+                  "Testbench on golden or ir: seconds before a run that has not ended is stopped")
+      ->default_str("60");
+  cmd->add_option("--testbench-json", args->testbench.json,
+                  "Testbench: write the per-build results as JSON");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);

@@ -12,6 +12,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/stereo_options.hpp"
+#include "cli/testbench_commands.hpp"
 #include "estimator/cost_model.hpp"
 #include "stereo/evaluation.hpp"
 
@@ -26,6 +27,8 @@ struct VerifyArgs {
   std::filesystem::path json;
   RunSpec spec;
   ReadOptions read;
+  TestbenchCommand testbench;
+  bool targets_given = false;
 };
 
 std::string show(const PixelEvent& e) {
@@ -101,6 +104,17 @@ void print_paper_comparison(const std::vector<Row>& rows) {
 }
 
 void run_verify(VerifyArgs& args) {
+  if (!args.testbench.testbench.empty()) {
+    if (!args.inputs.empty())
+      throw CLI::ValidationError("--testbench", "give a testbench file or LEFT RIGHT, not both");
+    args.testbench.targets =
+        args.targets_given ? args.targets : std::vector<std::string>{"golden", "ir", "model"};
+    args.testbench.json = args.json;
+    run_testbench_command(args.testbench, true);
+    return;
+  }
+  if (args.inputs.empty())
+    throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
   const auto recording = load_stereo_recording(args.inputs, args.read);
   adopt_sensor_size(recording, args.spec.config.params);
   std::vector<std::string> designs;
@@ -234,8 +248,7 @@ void add_verify_command(CLI::App& app) {
       "  threefold verify --design channels --truth scene/truth.txt scene/left.dat "
       "scene/right.dat");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
-      ->required()
-      ->expected(1, 2)
+      ->expected(0, 2)
       ->check(CLI::ExistingFile);
   cmd->add_option("--design", args->design, "A design, or all")
       ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
@@ -244,6 +257,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option_function<std::string>(
          "--targets",
          [args](const std::string& list) {
+           args->targets_given = true;
            args->targets.clear();
            for (size_t start = 0; start <= list.size();) {
              const size_t comma = std::min(list.find(',', start), list.size());
@@ -259,6 +273,13 @@ void add_verify_command(CLI::App& app) {
                   "from the reference")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "Also write the table as JSON");
+  cmd->add_option("--testbench", args->testbench.testbench,
+                  "A testbench file: run its kernels on every target (default golden,ir,model) "
+                  "and compare its buffers bit for bit (exit 3 on a difference, 4 on a deadlock)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--timeout", args->testbench.timeout_s,
+                  "Testbench on golden or ir: seconds before a run that has not ended is stopped")
+      ->default_str("60");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
   add_model_options(*cmd, args->spec.model);

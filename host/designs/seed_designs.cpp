@@ -33,27 +33,6 @@ void pack3(const Event& e, std::vector<int32_t>& into) {
 
 // Appends the events of an END_MARK-terminated 4-int buffer; `paper_layout`: (t, x, y, v) with
 // the camera given, else (t, xy, v, camera).
-void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
-                           std::vector<PixelEvent>& into) {
-  for (size_t i = 0; i + AGG_STRIDE <= out.size(); i += AGG_STRIDE) {
-    if (out[i] == END_MARK) return;
-    PixelEvent e;
-    e.t_us = out[i];
-    if (paper_layout) {
-      e.x = uint16_t(out[i + 1]);
-      e.y = uint16_t(out[i + 2]);
-      e.value = out[i + 3];
-      e.camera = camera;
-    } else {
-      e.x = uint16_t(UNPACK_X(out[i + 1]));
-      e.y = uint16_t(UNPACK_Y(out[i + 1]));
-      e.value = out[i + 2];
-      e.camera = out[i + 3] == CAMERA_LEFT ? Camera::left : Camera::right;
-    }
-    into.push_back(e);
-  }
-  throw std::runtime_error("kernel output has no END_MARK terminator");
-}
 
 DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const Event> events,
                           const StereoParams& params, size_t packet_events) {

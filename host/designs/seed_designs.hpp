@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 #include "stereo/software_pipeline.hpp"
 
 namespace threefold {
@@ -21,10 +21,6 @@ struct DesignRun {
   bool canonical_order = false;  // the host feeds the disparity stage in the canonical order
 };
 
-// Appends the events of an END_MARK-terminated 4-int output buffer; `paper_layout`: (t, x, y, v)
-// of `camera` (simple), else (t, xy, v, camera). Throws when the terminator is missing.
-void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
-                           std::vector<PixelEvent>& into);
 
 // `events` in the canonical merged order. Throws std::runtime_error when a timestamp does not
 // fit the kernels' 32-bit times.

@@ -12,7 +12,7 @@ namespace {
 class GoldenKernels final : public DesignKernels {
  public:
   GoldenKernels(Design design, const KernelConfig& config)
-      : library_(GoldenLibrary::load(std::string(design_name(design)), config.defines())),
+      : library_(load_golden_library(std::string(design_name(design)), config.defines())),
         deadline_us_(int(config.params.deadline_us)) {}
 
   void simple_aggregate(std::span<const int32_t> events, int scr, bool initialize, bool flush,
@@ -55,7 +55,7 @@ class GoldenKernels final : public DesignKernels {
   }
 
  private:
-  std::shared_ptr<GoldenLibrary> library_;
+  std::shared_ptr<SharedObject> library_;
   int deadline_us_;
   int ca2p_max_fill_ = 0;
 };

@@ -2,7 +2,7 @@
 // The golden backend of the seed designs: the kernel files compiled as C++ (GoldenLibrary).
 #include <memory>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 
 namespace threefold {
 

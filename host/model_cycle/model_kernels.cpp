@@ -8,7 +8,7 @@
 
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
-#include "designs/seed_designs.hpp"
+#include "backends/design_kernels.hpp"
 #include "native/native_module.hpp"
 #include "stereo/software_pipeline.hpp"
 
@@ -27,7 +27,7 @@ class SeedModelKernels final : public ModelKernels {
         options_(options),
         board_(load_board(options)),
         sim_(sim_options(options)),
-        module_(NativeModule::load(std::string(design_name(design)), config.defines(),
+        module_(load_design_module(std::string(design_name(design)), config.defines(),
                                    NativeBuild::timed)),
         host_(config.params),
         deadline_us_(int(config.params.deadline_us)) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 #include "model_cycle/timing_report.hpp"
 
 namespace threefold::model {

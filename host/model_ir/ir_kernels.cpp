@@ -44,7 +44,7 @@ void write_channel(Channel* channel, Int4 value, int /*site*/) {
 class IrKernels final : public DesignKernels {
  public:
   IrKernels(Design design, const KernelConfig& config)
-      : module_(NativeModule::load(std::string(design_name(design)), config.defines())),
+      : module_(load_design_module(std::string(design_name(design)), config.defines())),
         deadline_us_(int(config.params.deadline_us)) {
     module_->function<void(Int4(*)(Channel*, int), void (*)(Channel*, Int4, int))>(
         "tf_model_bind_runtime")(read_channel, write_channel);

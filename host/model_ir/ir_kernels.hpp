@@ -5,7 +5,7 @@
 // events as the golden build.
 #include <memory>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 
 namespace threefold::model {
 

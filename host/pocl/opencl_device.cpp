@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "golden/golden_library.hpp"
+#include "support/source_paths.hpp"
 
 namespace threefold {
 

@@ -2,29 +2,21 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iterator>
-
-#include "golden/golden_library.hpp"
+#include "support/content_hash.hpp"
+#include "support/source_paths.hpp"
+#include "support/text_file.hpp"
 #include "pocl/opencl_device.hpp"
 
 namespace threefold {
 namespace {
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // The program text: the kernel file (and for hostpipes the host's pipe ends) by #include, headed
 // by a hash of every file involved, because PoCL's cache keys on the text it is given.
 std::string program_source(Design design) {
   const auto root = threefold_source_dir();
   const std::string file = fmt::format("stereo/{}.cl", design_name(design));
-  uint64_t hash = 1469598103934665603ull;
-  for (unsigned char c : read_text(root / "host" / "pocl" / "host_pipe_endpoints.cl"))
-    hash = (hash ^ c) * 1099511628211ull;
-  hash = kernel_sources_hash(hash);
+  const uint64_t hash = kernel_sources_hash(
+      content_hash(read_text_file(root / "host" / "pocl" / "host_pipe_endpoints.cl")));
   std::string source =
       fmt::format("/* threefold sources {:016x} */\n#include \"{}\"\n", hash, file);
   if (design == Design::hostpipes) source += "#include \"pocl/host_pipe_endpoints.cl\"\n";

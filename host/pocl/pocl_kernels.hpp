@@ -5,7 +5,7 @@
 // threads (or when asked), one after the other with rings sized for a whole invocation.
 #include <memory>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 
 namespace threefold {
 

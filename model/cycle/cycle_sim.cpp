@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <systemc>
 #include <utility>
@@ -30,6 +31,7 @@ Int4 read_trampoline(void* channel, int site) { return active_sim->kernel_read(c
 void write_trampoline(void* channel, Int4 value, int site) {
   active_sim->kernel_write(channel, value, site);
 }
+
 
 enum KernelState { idle = 0, running = 1, stalled_read = 2, stalled_write = 3 };
 
@@ -69,6 +71,7 @@ struct CycleSim::Kernel {
   KernelStats stats;
   bool live = false;
   bool abort = false;
+  bool autorun = false;
   uint64_t origin_cycle = 0;
   uint64_t invocation_busy = 0, invocation_bytes = 0;
   Channel* blocked_on = nullptr;
@@ -88,20 +91,21 @@ CycleSim::~CycleSim() {
   if (active_sim == this) active_sim = nullptr;
 }
 
+void CycleSim::attach_sdk(const std::shared_ptr<NativeModule>& native,
+                          std::vector<ChannelSite> sites,
+                          const std::function<std::string(const std::string&)>& display_name) {
+  for (ChannelSite& s : sites) s.kernel = display_name(s.kernel);
+  attach_module(native, std::move(sites), display_name);
+}
+
 void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
-  auto module = std::make_unique<Module>();
-  module->native = native;
-  module->cycles = static_cast<uint64_t*>(native->symbol(cycles_counter_symbol));
-  module->bytes = static_cast<uint64_t*>(native->symbol(global_bytes_counter_symbol));
   const TimingTable table = read_timing_table(*native);
-  estimated_fmax_mhz_ =
-      estimated_fmax_mhz_ == 0 ? table.fmax_mhz : std::min(estimated_fmax_mhz_, table.fmax_mhz);
-  module->sites = table.sites;
+  std::vector<ChannelSite> sites = table.sites;
 
   // The static check: one writer kernel and one reader kernel per channel.
   std::map<std::string, std::map<std::string, std::set<std::string>>> ends;  // channel, op
   std::map<std::string, bool> host_pipe;
-  for (const ChannelSite& s : module->sites) {
+  for (const ChannelSite& s : sites) {
     ends[s.channel][s.operation].insert(s.kernel + " at " + s.location);
     host_pipe[s.channel] = s.host_pipe;
   }
@@ -125,8 +129,24 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
           where.empty() ? "" : ": ", fmt::join(where, ", ")));
     }
   }
+  attach_module(native, std::move(sites), [](const std::string& name) { return name; });
+  native->function<void(Int4 (*)(void*, int), void (*)(void*, Int4, int))>(
+      "tf_model_bind_runtime")(read_trampoline, write_trampoline);
+}
+
+void CycleSim::attach_module(const std::shared_ptr<NativeModule>& native,
+                             std::vector<ChannelSite> sites,
+                             const std::function<std::string(const std::string&)>& display_name) {
+  auto module = std::make_unique<Module>();
+  module->native = native;
+  module->cycles = static_cast<uint64_t*>(native->symbol(cycles_counter_symbol));
+  module->bytes = static_cast<uint64_t*>(native->symbol(global_bytes_counter_symbol));
+  const TimingTable table = read_timing_table(*native);
+  estimated_fmax_mhz_ =
+      estimated_fmax_mhz_ == 0 ? table.fmax_mhz : std::min(estimated_fmax_mhz_, table.fmax_mhz);
+  module->sites = std::move(sites);
   for (const KernelTiming& k : table.kernels) {
-    const std::string& name = k.name;
+    const std::string name = display_name(k.name);
     if (kernels_.count(name))
       throw std::runtime_error(fmt::format("kernel {} is defined by two attached modules", name));
     auto kernel = std::make_unique<Kernel>();
@@ -140,8 +160,6 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
     }
     kernels_[name] = std::move(kernel);
   }
-  native->function<void(Int4(*)(void*, int), void (*)(void*, Int4, int))>("tf_model_bind_runtime")(
-      read_trampoline, write_trampoline);
   modules_.push_back(std::move(module));
   if (options_.clock_mhz <= 0) options_.clock_mhz = estimated_fmax_mhz_;
   period_ps_ = uint64_t(std::llround(1e6 / options_.clock_mhz));
@@ -155,6 +173,17 @@ void CycleSim::declare_host_pipe(const void* address, const std::string& name, i
   channel->host_pipe = true;
   (host_writes ? channel->writers : channel->readers).insert("host");
   channels_[address] = std::move(channel);
+}
+
+void CycleSim::declare_channel(const void* address, const std::string& name, int depth) {
+  auto channel = std::make_unique<Channel>();
+  channel->name = name;
+  channel->depth = depth;
+  channels_[address] = std::move(channel);
+}
+
+int CycleSim::channel_entry(int op, void* channel, void* value, int bytes, int site) {
+  return active_sim->kernel_channel(op, channel, value, bytes, site);
 }
 
 void CycleSim::declare_channel(const void* address, const std::string& name) {
@@ -263,9 +292,13 @@ void CycleSim::close_interval(Channel& c) {
 }
 
 // A value written in cycle T is readable from T + 1; both ends wake the other side's waiters.
-void CycleSim::push(Channel& c, Int4 value, uint64_t origin_cycle) {
+void CycleSim::push(Channel& c, const void* value, int bytes, uint64_t origin_cycle) {
   close_interval(c);
-  c.queue.push_back({value, now_cycles() + 1, origin_cycle});
+  FifoEntry entry;
+  std::memcpy(entry.bytes, value, size_t(std::clamp(bytes, 0, max_channel_payload_bytes)));
+  entry.visible_cycle = now_cycles() + 1;
+  entry.origin_cycle = origin_cycle;
+  c.queue.push_back(entry);
   ++c.stats.writes;
   record_fill(c);
   c.changed.notify(sc_core::SC_ZERO_TIME);
@@ -308,7 +341,51 @@ void CycleSim::kernel_write(void* channel, Int4 value, int site) {
   flush(k);
   Channel& c = channel_at(channel, k.module, site);
   while (c.queue.size() >= size_t(c.depth)) stall(k, c, true, site);
-  push(c, value, k.origin_cycle);
+  push(c, &value, sizeof value, k.origin_cycle);
+}
+
+int CycleSim::kernel_channel(int op, void* channel, void* value, int bytes, int site) {
+  Kernel& k = *current_;
+  if (k.abort) throw SimulationAborted{};
+  flush(k);
+  Channel& c = channel_at(channel, k.module, site);
+  const size_t size = size_t(std::clamp(bytes, 0, max_channel_payload_bytes));
+  switch (op) {
+    case 0:  // blocking read
+      for (;;) {
+        if (!c.queue.empty()) {
+          const uint64_t visible = c.queue.front().visible_cycle;
+          if (visible <= now_cycles()) break;
+          const uint64_t start = now_cycles();
+          wait_cycles(visible - start);
+          current_ = &k;
+          k.stats.stalled_cycles_by_channel[c.name + " (read)"] += visible - start;
+          continue;
+        }
+        stall(k, c, false, site);
+      }
+      [[fallthrough]];
+    case 1: {  // non-blocking read: only what is readable this cycle
+      if (c.queue.empty() || c.queue.front().visible_cycle > now_cycles()) {
+        std::memset(value, 0, size);
+        return 0;
+      }
+      const FifoEntry entry = pop(c);
+      k.origin_cycle = entry.origin_cycle;
+      std::memcpy(value, entry.bytes, size);
+      return 1;
+    }
+    case 2:
+      while (c.queue.size() >= size_t(c.depth)) stall(k, c, true, site);
+      push(c, value, bytes, k.origin_cycle);
+      return 1;
+    case 3:
+      if (c.queue.size() >= size_t(c.depth)) return 0;
+      push(c, value, bytes, k.origin_cycle);
+      return 1;
+    default:
+      throw std::logic_error(fmt::format("channel operation {}", op));
+  }
 }
 
 void CycleSim::host_wait(Channel& c, const char* operation) {
@@ -323,7 +400,14 @@ void CycleSim::host_wait(Channel& c, const char* operation) {
 void CycleSim::host_write(const void* channel, Int4 value, uint64_t origin_cycle) {
   Channel& c = channel_at(channel, nullptr, -1);
   while (c.queue.size() >= size_t(c.depth)) host_wait(c, "write");
-  push(c, value, origin_cycle);
+  push(c, &value, sizeof value, origin_cycle);
+}
+
+void CycleSim::host_write_bytes(const void* channel, const void* value, int bytes,
+                                uint64_t origin_cycle) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  while (c.queue.size() >= size_t(c.depth)) host_wait(c, "write");
+  push(c, value, bytes, origin_cycle);
 }
 
 FifoEntry CycleSim::host_read(const void* channel) {
@@ -380,12 +464,63 @@ void CycleSim::launch(const std::string& name, std::function<void()> body, uint6
       sc_core::sc_gen_unique_name(name.c_str()), &options);
 }
 
+void CycleSim::launch_autorun(const std::string& name, std::function<void()> body) {
+  const auto found = kernels_.find(name);
+  if (found == kernels_.end())
+    throw std::runtime_error(fmt::format("no kernel {} in the attached modules", name));
+  Kernel& k = *found->second;
+  k.live = true;
+  k.abort = false;
+  k.autorun = true;
+  sc_core::sc_spawn_options options;
+  options.set_stack_size(kernel_stack_bytes);
+  sc_core::sc_spawn(
+      [this, &k, body = std::move(body)] {
+        current_ = &k;
+        set_state(k, running);
+        try {
+          while (!k.abort) {
+            k.invocation_busy = k.invocation_bytes = 0;
+            body();
+            flush(k);
+            ++k.stats.invocations;
+          }
+        } catch (const SimulationAborted&) {
+        }
+        set_state(k, idle);
+        k.live = false;
+      },
+      sc_core::sc_gen_unique_name(name.c_str()), &options);
+}
+
+// The host's program has returned and every launched invocation has finished: the autorun
+// kernels stop at their next channel operation (or where they wait).
+void CycleSim::stop_autorun() {
+  bool any = false;
+  for (auto& [name, k] : kernels_)
+    if (k->autorun && k->live) any = k->abort = true;
+  if (!any) return;
+  for (auto& [address, c] : channels_) c->changed.notify(sc_core::SC_ZERO_TIME);
+}
+
+void CycleSim::wait_kernel(const std::string& name) {
+  const auto found = kernels_.find(name);
+  if (found == kernels_.end()) return;
+  while (found->second->live) {
+    host_blocked_ = true;
+    host_blocked_on_ = fmt::format("completion of {}", name);
+    sc_core::wait(events_->kernels_done);
+    host_blocked_ = false;
+    if (aborting_) throw SimulationAborted{};
+  }
+}
+
 void CycleSim::wait_kernels() {
   while (running_invocations_ > 0) {
     host_blocked_ = true;
     std::vector<std::string> live;
     for (const auto& [name, k] : kernels_)
-      if (k->live) live.push_back(name);
+      if (k->live && !k->autorun) live.push_back(name);
     host_blocked_on_ = fmt::format("completion of {}", fmt::join(live, ", "));
     sc_core::wait(events_->kernels_done);
     host_blocked_ = false;
@@ -404,6 +539,7 @@ void CycleSim::spawn_host(std::function<void()> body) {
         } catch (const SimulationAborted&) {
         }
         --live_host_threads_;
+        events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
       },
       sc_core::sc_gen_unique_name("host_thread"), &options);
 }
@@ -440,11 +576,20 @@ void CycleSim::run(std::function<void()> host) {
           sc_core::wait(sc_core::sc_time(double(boundary + period_ps_ - stamp), sc_core::SC_PS));
         try {
           host();
+          // The host's program is over once its own threads and every launch have finished.
+          while (live_host_threads_ > 0 || running_invocations_ > 0) {
+            host_blocked_ = true;
+            host_blocked_on_ = "completion of the launched kernels and host threads";
+            sc_core::wait(events_->kernels_done);
+            host_blocked_ = false;
+            if (aborting_) throw SimulationAborted{};
+          }
         } catch (const SimulationAborted&) {
         } catch (...) {
           host_error = std::current_exception();
         }
         host_done = true;
+        stop_autorun();
       },
       sc_core::sc_gen_unique_name("host"), &options);
   sc_core::sc_start();

@@ -24,19 +24,29 @@
 #include <string>
 #include <vector>
 
-#include "cycle/instrument.hpp"
+#include "native/instrument.hpp"
 #include "cycle/wave_recorder.hpp"
+
+namespace threefold {
+class SharedObject;
+}
 
 namespace threefold::model {
 
-class NativeModule;
+using NativeModule = threefold::SharedObject;
 
 typedef int Int4 __attribute__((vector_size(16)));
 
+inline constexpr int max_channel_payload_bytes = 64;
+
+// One value in a FIFO: the seed designs' int4 (`value`) or any payload of up to 64 bytes.
 struct FifoEntry {
-  Int4 value;
-  uint64_t visible_cycle;  // the first cycle a reader may take it
-  uint64_t origin_cycle;   // when the input this value derives from entered the device
+  union {
+    unsigned char bytes[max_channel_payload_bytes] = {};
+    Int4 value;
+  };
+  uint64_t visible_cycle = 0;  // the first cycle a reader may take it
+  uint64_t origin_cycle = 0;   // when the input this value derives from entered the device
 };
 
 struct ChannelStats {
@@ -108,6 +118,12 @@ class CycleSim {
 
   // A kernel channel the host side will touch before any kernel does (an RTL adapter).
   void declare_channel(const void* address, const std::string& name);
+  // A channel of a user's kernel file, with its depth (overridable by name).
+  void declare_channel(const void* address, const std::string& name, int depth);
+  // A module of a user's kernel file: its channel sites come from the front end, not the
+  // timing table; kernels are named as reports show them ("consumer[2]").
+  void attach_sdk(const std::shared_ptr<NativeModule>& module, std::vector<ChannelSite> sites,
+                  const std::function<std::string(const std::string&)>& display_name);
 
   // --- From inside the simulation (the host's process) ---
   // Starts an invocation of `kernel` (a kernel of an attached module) running `body`, which
@@ -115,6 +131,14 @@ class CycleSim {
   void launch(const std::string& kernel, std::function<void()> body, uint64_t origin_cycle);
   // Waits until every launched invocation has finished.
   void wait_kernels();
+  // Waits until `kernel` has no invocation running.
+  void wait_kernel(const std::string& kernel);
+  // An autorun kernel: started now, started again each time it returns; stopped (wherever it is)
+  // once the host's program has returned and every launched invocation has finished.
+  void launch_autorun(const std::string& kernel, std::function<void()> body);
+  // Bytes in and out of a host pipe (any payload size).
+  void host_write_bytes(const void* channel, const void* value, int bytes, uint64_t origin_cycle);
+  std::optional<FifoEntry> try_host_read_now(const void* channel) { return try_host_read(channel); }
   // Another host thread (e.g. the one feeding a host pipe while this one drains the other).
   void spawn_host(std::function<void()> body);
   void wait_cycles(uint64_t cycles);
@@ -141,6 +165,11 @@ class CycleSim {
   void wave_counter(const std::string& name, uint64_t value);
 
   // The runtime's entry points (called from the modules' shims).
+  // A user's kernel's channel operation (tf_sdk_channel): op 0 read, 1 non-blocking read,
+  // 2 write, 3 non-blocking write; returns 1 when it happened.
+  int kernel_channel(int op, void* channel, void* value, int bytes, int site);
+  // kernel_channel of the active simulation, for binding a module's shim.
+  static int channel_entry(int op, void* channel, void* value, int bytes, int site);
   Int4 kernel_read(void* channel, int site);
   void kernel_write(void* channel, Int4 value, int site);
 
@@ -155,7 +184,10 @@ class CycleSim {
   void record_fill(Channel& c);
   void close_interval(Channel& c);
   void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
-  void push(Channel& c, Int4 value, uint64_t origin_cycle);
+  void push(Channel& c, const void* value, int bytes, uint64_t origin_cycle);
+  void stop_autorun();
+  void attach_module(const std::shared_ptr<NativeModule>& native, std::vector<ChannelSite> sites,
+                     const std::function<std::string(const std::string&)>& display_name);
   FifoEntry pop(Channel& c);
   std::string describe_site(const Kernel& k, int site) const;
   [[noreturn]] void report_deadlock();

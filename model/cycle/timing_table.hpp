@@ -1,14 +1,18 @@
 #pragma once
-// The timing table a timed module carries (cycle/instrument.hpp): what the estimator said about
+// The timing table a timed module carries (native/instrument.hpp): what the estimator said about
 // each kernel's loops and where each channel call is.
 #include <string>
 #include <vector>
 
-#include "cycle/instrument.hpp"
+#include "native/instrument.hpp"
+
+namespace threefold {
+class SharedObject;
+}
 
 namespace threefold::model {
 
-class NativeModule;
+using NativeModule = threefold::SharedObject;
 
 struct LoopTiming {
   std::string location;

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "support/source_paths.hpp"
+
 namespace threefold::model {
 namespace {
 
@@ -100,7 +102,7 @@ Device Device::load(const std::filesystem::path& path) {
 std::filesystem::path model_data_dir() {
   if (const char* dir = std::getenv("THREEFOLD_SOURCE_DIR"))
     return std::filesystem::path(dir) / "model" / "data";
-  return std::filesystem::path(THREEFOLD_DEFAULT_SOURCE_DIR) / "model" / "data";
+  return threefold_source_dir() / "model" / "data";
 }
 
 }  // namespace threefold::model

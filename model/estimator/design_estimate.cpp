@@ -1,7 +1,7 @@
 #include "estimator/design_estimate.hpp"
 
 #include "frontend/kernel_ir.hpp"
-#include "golden/golden_library.hpp"
+#include "support/source_paths.hpp"
 
 namespace threefold::model {
 
@@ -31,10 +31,11 @@ DesignEstimate estimate_sdk_module(const std::string& name, llvm::Module& module
   return estimate_module(name, module, load_costs(cost_model), load_device());
 }
 
-DesignEstimate estimate_design(const std::string& design, const KernelConfig& config,
+DesignEstimate estimate_design(const std::string& design,
+                               const std::map<std::string, std::string>& defines,
                                const std::string& cost_model) {
   const auto source = threefold_source_dir() / "kernels" / "stereo" / (design + ".cl");
-  return estimate_source(source, design, config.defines(), cost_model);
+  return estimate_source(source, design, defines, cost_model);
 }
 
 }  // namespace threefold::model

@@ -1,14 +1,17 @@
 #pragma once
 // Estimating a design from its kernel file: the front end, then the estimator.
+#include <filesystem>
+#include <map>
 #include <string>
 
-#include "designs/design_kernels.hpp"
 #include "estimator/estimate.hpp"
 
 namespace threefold::model {
 
 // `cost_model`: "stratixv" or "unit" (model/data/<name>_costs.json), or a path to a JSON file.
-DesignEstimate estimate_design(const std::string& design, const KernelConfig& config,
+// A design of kernels/stereo/ with its -D defines.
+DesignEstimate estimate_design(const std::string& design,
+                               const std::map<std::string, std::string>& defines,
                                const std::string& cost_model = "stratixv");
 DesignEstimate estimate_source(const std::filesystem::path& source, const std::string& name,
                                const std::map<std::string, std::string>& defines,

@@ -283,7 +283,10 @@ std::vector<RuntimeSite> lower_channel_ops_to_runtime(llvm::Module& module,
           if (auto op = channel_op_of(*call)) calls.emplace_back(call, *op);
   for (const auto& [call, op] : calls) {
     const ChannelTarget target = channel_target(*call, program);
-    RuntimeSite site{call->getFunction()->getName().str(), channel_op_name(op), target.channel,
+    std::string channel = target.channel;
+    if (const ChannelInfo* info = program.channel(target.channel); info && !info->extents.empty())
+      channel = target.element ? info->element_name(*target.element) : channel + "[?]";
+    RuntimeSite site{call->getFunction()->getName().str(), channel_op_name(op), channel,
                      location_of(call->getDebugLoc()), target.argument};
     const int number = int(sites.size());
     sites.push_back(site);

@@ -16,6 +16,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "support/source_paths.hpp"
+#include "support/text_file.hpp"
+
 namespace threefold::model {
 
 KernelIr::KernelIr() = default;
@@ -25,11 +28,6 @@ KernelIr::~KernelIr() {
 }
 
 namespace {
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void run_pipeline(llvm::Module& module, const std::string& pipeline) {
   llvm::LoopAnalysisManager lam;
@@ -109,7 +107,7 @@ void apply_hls_transforms(llvm::Module& module) {
 
 KernelIr compile_kernel_ir(const std::filesystem::path& source,
                            const std::map<std::string, std::string>& defines) {
-  const auto kernels_dir = std::filesystem::path(THREEFOLD_DEFAULT_SOURCE_DIR) / "kernels";
+  const auto kernels_dir = threefold_source_dir() / "kernels";
   const auto work =
       std::filesystem::temp_directory_path() / fmt::format("threefold-ir-{}", getpid());
   std::filesystem::create_directories(work);
@@ -124,7 +122,7 @@ KernelIr compile_kernel_ir(const std::filesystem::path& source,
       kernels_dir.string(), source.parent_path().string(), source.string(), bitcode.string());
   for (const auto& [name, value] : defines) command += fmt::format(" -D{}={}", name, value);
   if (std::system((command + " > '" + log.string() + "' 2>&1").c_str()) != 0) {
-    const std::string messages = read_text(log);
+    const std::string messages = read_text_file(log);
     std::filesystem::remove_all(work);
     throw std::runtime_error(fmt::format("clang could not compile {} for the model:\n{}\n{}",
                                          source.string(), command, messages));

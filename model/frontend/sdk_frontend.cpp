@@ -28,6 +28,7 @@
 
 #include "frontend/channel_lowering.hpp"
 #include "frontend/sdk_prelude.hpp"
+#include "support/text_file.hpp"
 
 namespace threefold::model {
 
@@ -479,9 +480,11 @@ class SdkAction : public clang::EmitLLVMOnlyAction {
 };
 
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FrontendError(fmt::format("{}: cannot read the kernel file", path.string()));
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  try {
+    return read_text_file(path);
+  } catch (const std::runtime_error&) {
+    throw FrontendError(fmt::format("{}: cannot read the kernel file", path.string()));
+  }
 }
 
 struct Attempt {

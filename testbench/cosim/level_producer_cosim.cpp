@@ -160,7 +160,7 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
   sim_options.clock_mhz = 0;  // the estimated fmax
   CycleSim sim(sim_options);
   const auto module =
-      model::NativeModule::load("channels", options.config.defines(), model::NativeBuild::timed);
+      model::load_design_module("channels", options.config.defines(), model::NativeBuild::timed);
   sim.attach(module);
   const void* ca2p = module->symbol("ca2p");
   sim.declare_channel(ca2p, "ca2p");

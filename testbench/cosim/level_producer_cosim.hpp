@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 #include "stereo/software_pipeline.hpp"
 
 namespace threefold::cosim {

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "estimator/design_estimate.hpp"
-#include "golden/golden_library.hpp"
+#include "support/source_paths.hpp"
 
 namespace threefold::cosim {
 
@@ -66,7 +66,7 @@ void print_area_comparison(const KernelConfig& config) {
                                          {{"IMG_W", p.width}, {"IMG_H", p.height}});
   const YosysCells fifo = synthesise((rtl / "channel_fifo.sv").string(), "channel_fifo",
                                      {{"WIDTH", 128}, {"DEPTH", config.ca2p_depth}});
-  const model::DesignEstimate estimate = model::estimate_design("channels", config);
+  const model::DesignEstimate estimate = model::estimate_design("channels", config.defines());
   fmt::print(
       "area: the RTL through yosys (synth_intel_alm -family cyclonev) beside the Stratix V "
       "estimator ({}x{})\n",

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 
 namespace threefold::cosim {
 

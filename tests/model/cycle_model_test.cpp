@@ -24,7 +24,7 @@ std::filesystem::path kernel(const std::string& name) {
 
 std::shared_ptr<NativeModule> timed(const std::string& name,
                                     const std::map<std::string, std::string>& defines = {}) {
-  return NativeModule::load_source(kernel(name), defines, NativeBuild::timed);
+  return load_kernel_module(kernel(name), defines, NativeBuild::timed);
 }
 
 // "file.cl:N" of the first line of `name` containing `text`.

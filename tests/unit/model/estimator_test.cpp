@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "backends/design_kernels.hpp"
 #include "estimator/design_estimate.hpp"
 #include "support/test_files.hpp"
 
@@ -62,7 +63,7 @@ TEST(Estimator, HalvingTheUnrollFactorHalvesTheScanAndDoublesItsTrips) {
     config.params.width = 16;
     config.params.height = 4;
     config.scan_unroll = unroll;
-    return estimate_design("simple", config, "unit");
+    return estimate_design("simple", config.defines(), "unit");
   };
   auto check_loop_trips = [](const DesignEstimate& d) {
     std::vector<uint64_t> trips;
@@ -90,7 +91,7 @@ TEST(Estimator, ChannelsHaveOneWriterAndOneReader) {
   KernelConfig config;
   config.params.width = 16;
   config.params.height = 4;
-  const auto d = estimate_design("channels", config, "unit");
+  const auto d = estimate_design("channels", config.defines(), "unit");
   ASSERT_EQ(d.channels.size(), 1u);
   EXPECT_EQ(d.channels[0].name, "ca2p");
   EXPECT_EQ(d.channels[0].depth, CA2P_DEPTH);
@@ -103,7 +104,7 @@ TEST(Estimator, BankingFollowsTheUnrolledWalk) {
   KernelConfig config;
   config.params.width = 16;
   config.params.height = 4;
-  const auto d = estimate_design("combined", config, "unit");
+  const auto d = estimate_design("combined", config.defines(), "unit");
   const auto& memories = d.kernels.at(0).memories;
   const auto rtime = std::find_if(memories.begin(), memories.end(),
                                   [](const auto& m) { return m.name == "rtime"; });

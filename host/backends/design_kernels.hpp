@@ -58,4 +58,9 @@ class DesignKernels {
   virtual std::map<std::string, int> channel_max_fill() const { return {}; }
 };
 
+// Appends the events of an END_MARK-terminated 4-int output buffer; `paper_layout`: (t, x, y, v)
+// of `camera` (simple), else (t, xy, v, camera). Throws when the terminator is missing.
+void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
+                           std::vector<PixelEvent>& into);
+
 }  // namespace threefold

@@ -1,4 +1,4 @@
-#include "cycle/instrument.hpp"
+#include "native/instrument.hpp"
 
 #include <fmt/format.h>
 #include <llvm/Analysis/LoopInfo.h>
@@ -46,7 +46,8 @@ bool is_host_pipe(const llvm::Value* pointer) {
 
 }  // namespace
 
-std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& estimate) {
+std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& estimate,
+                                  const std::set<std::string>& ndrange_functions) {
   llvm::LLVMContext& context = module.getContext();
   llvm::GlobalVariable* cycles = counter(module, cycles_counter_symbol);
   llvm::GlobalVariable* bytes = counter(module, global_bytes_counter_symbol);
@@ -126,8 +127,9 @@ std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& es
       kernel_json["loops"].push_back(
           {{"location", e.location}, {"ii", e.ii}, {"latency_cycles", e.latency_cycles}});
     }
-    additions.emplace_back(&*f.getEntryBlock().getFirstInsertionPt(),
-                           uint64_t(k.straight_line_latency_cycles));
+    if (!ndrange_functions.count(k.name))
+      additions.emplace_back(&*f.getEntryBlock().getFirstInsertionPt(),
+                             uint64_t(k.straight_line_latency_cycles));
 
     for (const auto& [before, amount] : additions) add_to(cycles, amount, before);
     // Latency goes on a block of its own on each exit edge: an exit block may also be reached

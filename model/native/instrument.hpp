@@ -5,6 +5,7 @@
 // invocation adds the latency of its straight-line code; each global-memory access adds its
 // bytes to a byte counter; each channel call carries the number of its site, so the runtime
 // can say which kernel, channel and source line a blocked call is.
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct ChannelSite {
 // Instruments `module` (SPIR, after the HLS transforms, before retargeting) in place and embeds
 // the timing table: {"fmax_mhz", "sites": [ChannelSite...], "kernels": [{name, loops...}]}.
 // Returns the table's text.
-std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& estimate);
+// Kernels in `ndrange_functions` get no straight-line latency at entry: their work-items share
+// one pipeline, so the runtime adds one issue cycle per work-item (per SIMD lane group) and the
+// latency once per drain (the range's end, each barrier).
+std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& estimate,
+                                  const std::set<std::string>& ndrange_functions = {});
 
 }  // namespace threefold::model

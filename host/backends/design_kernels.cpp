@@ -1,8 +1,10 @@
-#include "designs/design_kernels.hpp"
+#include "backends/design_kernels.hpp"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
+
+#include "stereo/stereo_config.h"
 
 namespace threefold {
 
@@ -55,6 +57,28 @@ void DesignKernels::channels_run(std::span<const int32_t>, bool, bool, std::span
 }
 void DesignKernels::hostpipes_stream(std::span<const int32_t>, std::span<int32_t>) {
   not_this_design("hostpipes_stream");
+}
+
+void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
+                           std::vector<PixelEvent>& into) {
+  for (size_t i = 0; i + AGG_STRIDE <= out.size(); i += AGG_STRIDE) {
+    if (out[i] == END_MARK) return;
+    PixelEvent e;
+    e.t_us = out[i];
+    if (paper_layout) {
+      e.x = uint16_t(out[i + 1]);
+      e.y = uint16_t(out[i + 2]);
+      e.value = out[i + 3];
+      e.camera = camera;
+    } else {
+      e.x = uint16_t(UNPACK_X(out[i + 1]));
+      e.y = uint16_t(UNPACK_Y(out[i + 1]));
+      e.value = out[i + 2];
+      e.camera = out[i + 3] == CAMERA_LEFT ? Camera::left : Camera::right;
+    }
+    into.push_back(e);
+  }
+  throw std::runtime_error("kernel output has no END_MARK terminator");
 }
 
 }  // namespace threefold

@@ -1,0 +1,249 @@
+#include "golden/sdk_golden_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "native/sdk_native_build.hpp"
+#include "runtime/thread_runtime.hpp"
+
+namespace threefold {
+namespace {
+
+thread_local int current_compute_unit[3] = {0, 0, 0};
+
+unsigned long answer_work_item(int query, unsigned dimension) {
+  if (query == model::compute_id_query) return dimension < 3 ? current_compute_unit[dimension] : 0;
+  return tf_rt_work_item(query, dimension);
+}
+
+// Storage a kernel's parameters point at while it runs: values aligned for any vector load.
+struct alignas(64) ArgumentSlot {
+  std::byte bytes[128];
+};
+
+// One invocation of a kernel function (one compute unit of a launch).
+struct PreparedLaunch {
+  const model::SdkEntry* entry = nullptr;
+  std::string name;  // for reports: "consumer" or "consumer[2]"
+  int compute_id[3] = {0, 0, 0};
+  std::vector<ArgumentSlot> slots;
+  std::vector<std::unique_ptr<std::byte[]>> locals;
+  std::vector<void*> pointers;  // args[i] for the entry point
+  std::optional<runtime::NdRange> range;
+};
+
+class SdkThreadBackend final : public KernelBackend {
+ public:
+  SdkThreadBackend(const model::SdkSource& source, bool ir, std::chrono::milliseconds timeout)
+      : native_(model::build_sdk_native(source, ir ? model::SdkBuild::ir : model::SdkBuild::golden)),
+        ir_(ir),
+        timeout_(timeout) {
+    native_.bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
+    for (const model::ChannelInfo& c : native_.program.channels) {
+      auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
+      for (uint64_t i = 0; i < c.elements(); ++i)
+        runtime_.declare_channel(base + i * c.payload_bytes, c.element_name(i),
+                                 int(c.payload_bytes));
+    }
+    std::vector<runtime::Site> sites;
+    for (const model::RuntimeSite& s : native_.sites)
+      sites.push_back({s.location, s.operation, s.channel, display_name(s.function)});
+    runtime_.set_sites(std::move(sites));
+  }
+
+  std::string execution_mode() const override {
+    return ir_ ? "HLS-transformed IR, native, kernels as threads"
+               : "front-end IR without HLS transforms, native, kernels as threads";
+  }
+
+  void bind_stream(const HostStream& stream) override {
+    void* address = stream_address(stream.name, stream.value_bytes);
+    if (stream.host_writes) {
+      std::vector<std::byte> value(size_t(stream.value_bytes));
+      for (size_t at = 0; at + size_t(stream.value_bytes) <= stream.input.size();
+           at += size_t(stream.value_bytes)) {
+        std::memcpy(value.data(), stream.input.data() + at, value.size());
+        runtime_.channel(int(runtime::ChannelOpCode::write), address, value.data(),
+                         stream.value_bytes, -1);
+      }
+    } else {
+      drains_.push_back(stream);
+    }
+  }
+
+  void launch(const KernelLaunch& launch) override {
+    const auto entries = native_.entries_of(launch.kernel);
+    const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
+    if (entries.empty() || !kernel) throw std::invalid_argument("no kernel " + launch.kernel);
+    // A single-work-item launch starts every compute unit; golden gives each its id at run time.
+    const int units = !launch.range && !ir_ ? kernel->total_compute_units() : 1;
+    std::vector<std::unique_ptr<PreparedLaunch>> invocations;
+    for (int unit = 0; unit < int(entries.size()) * units; ++unit) {
+      const model::SdkEntry* entry = entries[size_t(unit / units)];
+      auto prepared = std::make_unique<PreparedLaunch>();
+      prepared->entry = entry;
+      prepared->name = units > 1 ? fmt::format("{}[{}]", launch.kernel, unit)
+                                 : display_name(entry->function);
+      set_compute_id(*kernel, units > 1 ? unit : 0, prepared->compute_id);
+      prepared->range = launch.range;
+      prepared->slots.resize(launch.args.size());
+      for (size_t i = 0; i < launch.args.size(); ++i) {
+        const KernelArg& arg = launch.args[i];
+        ArgumentSlot& slot = prepared->slots[i];
+        void* pointer = nullptr;
+        switch (arg.kind) {
+          case KernelArg::Kind::buffer:
+            pointer = arg.buffer.data();
+            break;
+          case KernelArg::Kind::local_bytes:
+            prepared->locals.push_back(std::make_unique<std::byte[]>(arg.local_bytes));
+            pointer = prepared->locals.back().get();
+            break;
+          case KernelArg::Kind::host_pipe:
+            pointer = stream_address(arg.name, 0);
+            break;
+          case KernelArg::Kind::value:
+            if (arg.value.size() > sizeof slot.bytes)
+              throw std::invalid_argument(fmt::format("argument {} of {}: {} bytes is too large",
+                                                      i, launch.kernel, arg.value.size()));
+            std::memcpy(slot.bytes, arg.value.data(), arg.value.size());
+            break;
+        }
+        if (arg.kind != KernelArg::Kind::value) std::memcpy(slot.bytes, &pointer, sizeof pointer);
+        prepared->pointers.push_back(slot.bytes);
+      }
+      invocations.push_back(std::move(prepared));
+    }
+    queues_[launch.queue].push_back(std::move(invocations));
+  }
+
+  BackendResult wait() override {
+    for (const model::KernelInfo& k : native_.program.kernels)
+      if (k.autorun) start_autorun(k);
+    // A queue with one launch: each of its compute units on a thread of its own (they may talk
+    // through channels). A queue of several launches runs them in order on one thread.
+    for (auto& [queue, launches] : queues_) {
+      if (launches.size() == 1) {
+        for (const auto& l : launches.front())
+          runtime_.launch(l->name, [this, l = l.get()] { run(*l); });
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& invocations : launches) {
+        if (invocations.size() > 1)
+          throw std::invalid_argument(fmt::format(
+              "queue {}: a launch of {} compute units among other launches on the same queue "
+              "(not supported yet: give it a queue of its own)",
+              queue, invocations.size()));
+        names.push_back(invocations.front()->name);
+      }
+      runtime_.launch(fmt::format("{}", fmt::join(names, ", ")), [this, &launches = launches] {
+        for (const auto& invocations : launches) run(*invocations.front());
+      });
+    }
+    runtime_.wait(timeout_);
+    BackendResult result;
+    for (const HostStream& drain : drains_) {
+      void* address = stream_address(drain.name, drain.value_bytes);
+      std::vector<std::byte>& out = result.stream_outputs[drain.name];
+      std::vector<std::byte> value(size_t(drain.value_bytes));
+      for (uint64_t n = 0; n < drain.count; ++n) {
+        if (!runtime_.channel(int(runtime::ChannelOpCode::read_nb), address, value.data(),
+                              drain.value_bytes, -1))
+          break;
+        out.insert(out.end(), value.begin(), value.end());
+      }
+    }
+    result.warnings = runtime_.leftover_warnings();
+    result.channel_max_fill = runtime_.channel_max_fill();
+    return result;
+  }
+
+ private:
+  using Entry = void(void**);
+
+  static std::string display_name(const std::string& function) {
+    const size_t dot = function.rfind(".cu");
+    return dot == std::string::npos ? function
+                                    : fmt::format("{}[{}]", function.substr(0, dot),
+                                                  function.substr(dot + 3));
+  }
+
+  static void set_compute_id(const model::KernelInfo& kernel, int unit, int* id) {
+    id[0] = unit % kernel.compute_units[0];
+    id[1] = (unit / kernel.compute_units[0]) % kernel.compute_units[1];
+    id[2] = unit / (kernel.compute_units[0] * kernel.compute_units[1]);
+  }
+
+  void run(PreparedLaunch& l) {
+    std::copy(l.compute_id, l.compute_id + 3, current_compute_unit);
+    auto* entry = native_.object->function<Entry>(l.entry->launch_symbol.c_str());
+    void** args = l.pointers.data();
+    if (l.range)
+      runtime::run_work_items(*l.range, {native_.uses_barriers, 256 * 1024},
+                              [&] { entry(args); });
+    else
+      runtime::run_single_work_item([&] { entry(args); });
+  }
+
+  // Golden runs one autorun thread per compute unit, with its compute id at run time; ir has
+  // one copy per compute unit with the id folded in.
+  void start_autorun(const model::KernelInfo& kernel) {
+    for (const model::SdkEntry* e : native_.entries_of(kernel.name)) {
+      auto* fn = native_.object->function<Entry>(e->launch_symbol.c_str());
+      const int units = ir_ ? 1 : kernel.total_compute_units();
+      for (int unit = 0; unit < units; ++unit) {
+        int id[3];
+        set_compute_id(kernel, unit, id);
+        const std::string name =
+            units > 1 ? fmt::format("{}[{}]", kernel.name, unit) : display_name(e->function);
+        runtime_.launch_autorun(name, [fn, id0 = id[0], id1 = id[1], id2 = id[2]] {
+          current_compute_unit[0] = id0;
+          current_compute_unit[1] = id1;
+          current_compute_unit[2] = id2;
+          runtime::run_single_work_item([fn] { fn(nullptr); });
+        });
+      }
+    }
+  }
+
+  void* stream_address(const std::string& name, int value_bytes) {
+    for (const model::ChannelInfo& c : native_.program.channels)
+      if (c.io == name) return native_.channel_address(c.name);
+    auto& token = pipe_tokens_[name];
+    if (!token) {
+      token = std::make_unique<int64_t>(0);
+      if (value_bytes <= 0) value_bytes = pipe_bytes(name);
+      runtime_.declare_channel(token.get(), name, value_bytes);
+    }
+    return token.get();
+  }
+
+  int pipe_bytes(const std::string& name) const {
+    for (const model::KernelInfo& k : native_.program.kernels)
+      for (const model::KernelParam& p : k.params)
+        if (p.name == name && p.kind == model::KernelParam::Kind::pipe) return int(p.pointee_bytes);
+    return 4;
+  }
+
+  model::SdkNative native_;
+  bool ir_;
+  std::chrono::milliseconds timeout_;
+  runtime::ThreadRuntime runtime_;
+  // Per queue, its launches in order, each as its invocations (one per compute unit).
+  std::map<int, std::vector<std::vector<std::unique_ptr<PreparedLaunch>>>> queues_;
+  std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
+  std::vector<HostStream> drains_;
+};
+
+}  // namespace
+
+std::unique_ptr<KernelBackend> make_sdk_thread_backend(const model::SdkSource& source, bool ir,
+                                                       std::chrono::milliseconds timeout) {
+  return std::make_unique<SdkThreadBackend>(source, ir, timeout);
+}
+
+}  // namespace threefold

@@ -1,0 +1,237 @@
+#include "model_cycle/sdk_model_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <stdexcept>
+
+#include "cycle/cycle_sim.hpp"
+#include "cycle/timing_table.hpp"
+#include "estimator/channel_graph.hpp"
+#include "native/sdk_native_build.hpp"
+#include "runtime/work_item_executor.hpp"
+
+namespace threefold {
+namespace {
+
+constexpr int host_pipe_depth = 16;
+
+struct alignas(64) ArgumentSlot {
+  std::byte bytes[128];
+};
+
+struct Invocation {
+  const model::SdkEntry* entry = nullptr;
+  std::string name;  // the CycleSim kernel: "consumer[2]"
+  std::vector<ArgumentSlot> slots;
+  std::vector<std::unique_ptr<std::byte[]>> locals;
+  std::vector<void*> pointers;
+  std::optional<runtime::NdRange> range;
+  int simd = 1;
+  int latency_cycles = 0;
+};
+
+// The cycles counter of the module, for the NDRange issue and drain cycles.
+uint64_t* cycles_counter = nullptr;
+int drain_latency_cycles = 0;
+
+unsigned long model_work_item(int query, unsigned dimension) {
+  return tf_rt_work_item(query, dimension);
+}
+
+void model_barrier(unsigned flags) {
+  bool first = true;
+  for (unsigned d = 0; d < 3; ++d)
+    first = first && tf_rt_work_item(int(runtime::WorkItemQuery::local_id), d) == 0;
+  if (first && cycles_counter) *cycles_counter += uint64_t(drain_latency_cycles);
+  tf_rt_barrier(flags);
+}
+
+class SdkModelBackend final : public KernelBackend {
+ public:
+  SdkModelBackend(const model::SdkSource& source, const SdkModelOptions& options)
+      : native_(model::build_sdk_native(source, model::SdkBuild::timed)), options_(options) {}
+
+  std::string execution_mode() const override {
+    return "cycle model: HLS-transformed IR, timed, kernels as SystemC threads on bounded FIFOs";
+  }
+
+  void bind_stream(const HostStream& stream) override { streams_.push_back(stream); }
+
+  void launch(const KernelLaunch& launch) override {
+    const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
+    const auto entries = native_.entries_of(launch.kernel);
+    if (!kernel || entries.empty()) throw std::invalid_argument("no kernel " + launch.kernel);
+    std::vector<std::unique_ptr<Invocation>> invocations;
+    for (size_t unit = 0; unit < entries.size(); ++unit) {
+      auto inv = std::make_unique<Invocation>();
+      inv->entry = entries[unit];
+      inv->name = model::display_kernel_name(entries[unit]->function);
+      inv->simd = kernel->simd_work_items;
+      if (launch.range) {
+        // Compute units take the work-groups in turn: unit u runs groups u, u + N, ...
+        inv->range = launch.range;
+      }
+      inv->slots.resize(launch.args.size());
+      for (size_t i = 0; i < launch.args.size(); ++i) {
+        const KernelArg& arg = launch.args[i];
+        void* pointer = nullptr;
+        switch (arg.kind) {
+          case KernelArg::Kind::buffer:
+            pointer = arg.buffer.data();
+            break;
+          case KernelArg::Kind::local_bytes:
+            inv->locals.push_back(std::make_unique<std::byte[]>(arg.local_bytes));
+            pointer = inv->locals.back().get();
+            break;
+          case KernelArg::Kind::host_pipe:
+            pointer = pipe_token(arg.name);
+            break;
+          case KernelArg::Kind::value:
+            std::memcpy(inv->slots[i].bytes, arg.value.data(),
+                        std::min(arg.value.size(), sizeof inv->slots[i].bytes));
+            break;
+        }
+        if (arg.kind != KernelArg::Kind::value)
+          std::memcpy(inv->slots[i].bytes, &pointer, sizeof pointer);
+        inv->pointers.push_back(inv->slots[i].bytes);
+      }
+      invocations.push_back(std::move(inv));
+    }
+    if (launch.range && invocations.size() > 1)
+      throw std::invalid_argument(fmt::format(
+          "{}: an NDRange kernel with num_compute_units on the cycle model (not supported yet)",
+          launch.kernel));
+    queues_[launch.queue].push_back(std::move(invocations));
+  }
+
+  BackendResult wait() override {
+    model::CycleSimOptions sim_options;
+    sim_options.clock_mhz = options_.clock_mhz;
+    sim_options.depth_overrides = options_.depths;
+    model::CycleSim sim(sim_options);
+    std::vector<model::ChannelSite> sites;
+    for (const model::RuntimeSite& s : native_.sites)
+      sites.push_back({s.function, s.channel,
+                       s.operation.find("read") != std::string::npos ? "read" : "write",
+                       s.location, s.argument});
+    sim.attach_sdk(native_.object, sites, model::display_kernel_name);
+    native_.bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
+    cycles_counter =
+        static_cast<uint64_t*>(native_.object->symbol(model::cycles_counter_symbol));
+    for (const model::KernelTiming& k : model::read_timing_table(*native_.object).kernels)
+      latency_[k.name] = k.straight_line_latency_cycles;
+    for (const model::ChannelInfo& c : native_.program.channels) {
+      auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
+      for (uint64_t i = 0; i < c.elements(); ++i)
+        sim.declare_channel(base + i * c.payload_bytes, c.element_name(i),
+                            c.depth > 0 ? c.depth : 1);
+    }
+    for (const HostStream& s : streams_)
+      if (!io_channel(s.name)) sim.declare_host_pipe(pipe_token(s.name), s.name, host_pipe_depth,
+                                                     s.host_writes);
+
+    BackendResult result;
+    sim.run([&] {
+      for (const model::KernelInfo& k : native_.program.kernels)
+        if (k.autorun)
+          for (const model::SdkEntry* e : native_.entries_of(k.name)) {
+            auto* fn = native_.object->function<void(void**)>(e->launch_symbol.c_str());
+            sim.launch_autorun(model::display_kernel_name(e->function), [fn] { fn(nullptr); });
+          }
+      for (const HostStream& s : streams_) {
+        void* address = stream_address(s.name);
+        if (s.host_writes) {
+          sim.spawn_host([&sim, &s, address] {
+            for (size_t at = 0; at + size_t(s.value_bytes) <= s.input.size();
+                 at += size_t(s.value_bytes))
+              sim.host_write_bytes(address, s.input.data() + at, s.value_bytes, sim.now_cycles());
+          });
+        } else {
+          // Drained as the kernels write; a stream that delivers fewer values than the host
+          // reads leaves the host waiting, which the deadlock report names.
+          sim.spawn_host([&sim, &s, address, &result] {
+            std::vector<std::byte>& out = result.stream_outputs[s.name];
+            for (uint64_t got = 0; got < s.count; ++got) {
+              const model::FifoEntry entry = sim.host_read(address);
+              const auto* bytes = reinterpret_cast<const std::byte*>(entry.bytes);
+              out.insert(out.end(), bytes, bytes + s.value_bytes);
+            }
+          });
+        }
+      }
+      for (auto& [queue, launches] : queues_)
+        sim.spawn_host([this, &sim, &launches = launches] {
+          for (auto& invocations : launches) {
+            for (auto& inv : invocations)
+              sim.launch(inv->name, [this, inv = inv.get()] { run(*inv); }, sim.now_cycles());
+            for (auto& inv : invocations) sim.wait_kernel(inv->name);
+          }
+        });
+    });
+    cycles_counter = nullptr;
+    for (const model::ChannelStats& c : sim.channel_stats()) result.channel_max_fill[c.name] = c.max_fill;
+    result.warnings = sim.leftover_warnings();
+    result.cycles = sim.cycles_since_start();
+    result.clock_mhz = sim.clock_mhz();
+    return result;
+  }
+
+ private:
+  void run(Invocation& inv) {
+    auto* entry = native_.object->function<void(void**)>(inv.entry->launch_symbol.c_str());
+    void** args = inv.pointers.data();
+    // SystemC's processes share one thread, so the executor's per-thread state cannot tell them
+    // apart: a single work-item answers the executor's defaults (ids 0, sizes 1) by itself.
+    if (!inv.range) {
+      entry(args);
+      return;
+    }
+    drain_latency_cycles = latency_of(inv.entry->function);
+    uint64_t issued = 0;
+    runtime::run_work_items(*inv.range, {native_.uses_barriers, 256 * 1024}, [&] {
+      entry(args);
+      if (++issued % uint64_t(inv.simd) == 0) *cycles_counter += 1;
+    });
+    if (issued % uint64_t(inv.simd) != 0) *cycles_counter += 1;
+    *cycles_counter += uint64_t(drain_latency_cycles);
+  }
+
+  int latency_of(const std::string& function) const {
+    if (auto it = latency_.find(function); it != latency_.end()) return it->second;
+    return 0;
+  }
+
+  const model::ChannelInfo* io_channel(const std::string& name) const {
+    for (const model::ChannelInfo& c : native_.program.channels)
+      if (c.io == name) return &c;
+    return nullptr;
+  }
+
+  void* stream_address(const std::string& name) {
+    if (const model::ChannelInfo* c = io_channel(name)) return native_.channel_address(c->name);
+    return pipe_token(name);
+  }
+
+  void* pipe_token(const std::string& name) {
+    auto& token = pipe_tokens_[name];
+    if (!token) token = std::make_unique<int64_t>(0);
+    return token.get();
+  }
+
+  model::SdkNative native_;
+  SdkModelOptions options_;
+  std::vector<HostStream> streams_;
+  std::map<int, std::vector<std::vector<std::unique_ptr<Invocation>>>> queues_;
+  std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
+  std::map<std::string, int> latency_;
+};
+
+}  // namespace
+
+std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,
+                                                      const SdkModelOptions& options) {
+  return std::make_unique<SdkModelBackend>(source, options);
+}
+
+}  // namespace threefold

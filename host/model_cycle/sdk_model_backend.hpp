@@ -1,0 +1,30 @@
+#pragma once
+// The cycle model of a user's kernel file behind the launch seam: the HLS-transformed IR,
+// timed (model/native/sdk_native_build.hpp), in CycleSim. Timing (see the README):
+// - a single-work-item kernel counts its pipelined loops' II per iteration and their latency
+//   per loop invocation, as for the seed designs;
+// - an NDRange kernel's work-items enter its pipeline one per cycle per SIMD lane
+//   (num_simd_work_items), each compute unit taking its share of the work-groups in turn; the
+//   pipeline's latency is added once when it drains: at the end of the range and at each
+//   barrier (once per work-group);
+// - a channel without a depth attribute is modelled with depth 1 (one register stage);
+// - a host pipe has depth 16 (a guess: the board's host-pipe FIFOs are not documented here);
+// - autorun kernels start with the run and stop once the host's launches have finished.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "backends/kernel_backend.hpp"
+#include "frontend/sdk_frontend.hpp"
+
+namespace threefold {
+
+struct SdkModelOptions {
+  double clock_mhz = 0;                  // 0: the estimated fmax
+  std::map<std::string, int> depths;     // channel depth overrides by name ("ch[2]")
+};
+
+std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,
+                                                      const SdkModelOptions& options);
+
+}  // namespace threefold

@@ -1,0 +1,268 @@
+#include "native/sdk_native_build.hpp"
+
+#include <fmt/format.h>
+#include <llvm/Bitcode/BitcodeReader.h>
+#include <llvm/Demangle/Demangle.h>
+#include <llvm/IR/Constants.h>
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/Instructions.h>
+#include <llvm/IR/LLVMContext.h>
+#include <llvm/IR/Module.h>
+#include <llvm/Linker/Linker.h>
+#include <llvm/Passes/PassBuilder.h>
+#include <llvm/Support/MemoryBuffer.h>
+#include <llvm/Support/raw_ostream.h>
+
+#include <set>
+#include <stdexcept>
+
+#include "estimator/design_estimate.hpp"
+#include "frontend/sdk_hls.hpp"
+#include "native/native_module.hpp"
+#include "support/content_hash.hpp"
+#include "support/source_paths.hpp"
+#include "support/text_file.hpp"
+
+namespace threefold::model {
+namespace {
+
+// PoCL's generic x86-64 kernel library (Debian's pocl-opencl-icd): the OpenCL built-ins.
+constexpr const char* builtins_library = "/usr/share/pocl/kernel-x86_64-pc-linux-gnu-GENERIC.bc";
+
+// The OpenCL work-item functions (spir64 mangling) and the tf_sdk_work_item query each maps to.
+struct WorkItemFunction {
+  const char* name;
+  int query;
+};
+constexpr WorkItemFunction work_item_functions[] = {
+    {"_Z13get_global_idj", 0},  {"_Z12get_local_idj", 1},   {"_Z12get_group_idj", 2},
+    {"_Z15get_global_sizej", 3}, {"_Z14get_local_sizej", 4}, {"_Z14get_num_groupsj", 5},
+    {"_Z17get_global_offsetj", 6}, {"_Z12get_work_dimv", 7},  {"__tf_compute_id", compute_id_query},
+};
+constexpr const char* barrier_functions[] = {"_Z7barrierj", "_Z18work_group_barrierj",
+                                             "_Z18work_group_barrierj12memory_scope"};
+constexpr const char* fence_functions[] = {"_Z9mem_fencej", "_Z14read_mem_fencej",
+                                           "_Z15write_mem_fencej"};
+constexpr const char* channel_prefix = "tf_channel.";
+
+bool is_kernel(const llvm::Function& f) {
+  return !f.isDeclaration() && f.getCallingConv() == llvm::CallingConv::SPIR_KERNEL;
+}
+
+// Bodies for the work-item functions and barriers: calls into the shim. Defined before the
+// built-ins are linked, so PoCL's own versions (which read PoCL's context) are never pulled in.
+bool define_work_item_functions(llvm::Module& module) {
+  llvm::LLVMContext& context = module.getContext();
+  auto* i32 = llvm::Type::getInt32Ty(context);
+  auto* i64 = llvm::Type::getInt64Ty(context);
+  llvm::FunctionCallee query_fn = module.getOrInsertFunction(
+      "tf_sdk_work_item", llvm::FunctionType::get(i64, {i32, i32}, false));
+  llvm::FunctionCallee barrier_fn = module.getOrInsertFunction(
+      "tf_sdk_barrier", llvm::FunctionType::get(llvm::Type::getVoidTy(context), {i32}, false));
+  auto give_body = [](llvm::Function* f, const std::function<void(llvm::IRBuilder<>&)>& fill) {
+    f->setLinkage(llvm::GlobalValue::InternalLinkage);
+    f->setCallingConv(llvm::CallingConv::C);
+    llvm::IRBuilder<> b(llvm::BasicBlock::Create(f->getContext(), "entry", f));
+    fill(b);
+  };
+  for (const WorkItemFunction& w : work_item_functions) {
+    llvm::Function* f = module.getFunction(w.name);
+    if (!f || !f->isDeclaration()) continue;
+    give_body(f, [&](llvm::IRBuilder<>& b) {
+      llvm::Value* dimension = f->arg_size() > 0 ? static_cast<llvm::Value*>(f->getArg(0))
+                                                 : llvm::ConstantInt::get(i32, 0);
+      llvm::Value* answer = b.CreateCall(query_fn, {llvm::ConstantInt::get(i32, uint64_t(w.query)),
+                                                    b.CreateZExtOrTrunc(dimension, i32)});
+      b.CreateRet(b.CreateZExtOrTrunc(answer, f->getReturnType()));
+    });
+  }
+  bool barriers = false;
+  for (const char* name : barrier_functions) {
+    llvm::Function* f = module.getFunction(name);
+    if (!f || !f->isDeclaration()) continue;
+    barriers = barriers || !f->use_empty();
+    give_body(f, [&](llvm::IRBuilder<>& b) {
+      b.CreateCall(barrier_fn, {b.CreateZExtOrTrunc(f->getArg(0), i32)});
+      b.CreateRetVoid();
+    });
+  }
+  for (const char* name : fence_functions) {
+    llvm::Function* f = module.getFunction(name);
+    if (f && f->isDeclaration()) give_body(f, [](llvm::IRBuilder<>& b) { b.CreateRetVoid(); });
+  }
+  return barriers;
+}
+
+// Channels get a storage of their own (their address is their identity) under a prefixed name,
+// so no channel called `index` or `read` meets the C library's symbols.
+void define_channel_storage(llvm::Module& module, const SdkProgram& program) {
+  for (const ChannelInfo& channel : program.channels) {
+    llvm::GlobalVariable* g = module.getGlobalVariable(channel.name, true);
+    if (!g) continue;
+    g->setInitializer(llvm::Constant::getNullValue(g->getValueType()));
+    g->setLinkage(llvm::GlobalValue::ExternalLinkage);
+    g->setName(channel_prefix + channel.name);
+  }
+}
+
+void link_builtins(llvm::Module& module) {
+  auto buffer = llvm::MemoryBuffer::getFile(builtins_library);
+  if (!buffer)
+    throw std::runtime_error(fmt::format("{}: cannot read the OpenCL built-ins library: {}",
+                                         builtins_library, buffer.getError().message()));
+  auto library = llvm::parseBitcodeFile(buffer.get()->getMemBufferRef(), module.getContext());
+  if (!library)
+    throw std::runtime_error(fmt::format("{}: {}", builtins_library,
+                                         llvm::toString(library.takeError())));
+  (*library)->setDataLayout(module.getDataLayout());
+  (*library)->setTargetTriple(module.getTargetTriple());
+  if (llvm::Linker::linkModules(module, std::move(*library), llvm::Linker::LinkOnlyNeeded))
+    throw std::runtime_error("linking the OpenCL built-ins failed");
+}
+
+// What the module still calls and nobody defines: built-ins the library lacks (or that take
+// address-space-qualified pointers, which its generic mangling cannot match).
+void check_resolved(const llvm::Module& module) {
+  static const std::set<std::string> provided = {"tf_sdk_channel", "tf_sdk_work_item",
+                                                 "tf_sdk_barrier"};
+  std::vector<std::string> missing;
+  for (const llvm::Function& f : module)
+    if (f.isDeclaration() && !f.isIntrinsic() && !f.use_empty() &&
+        !provided.count(f.getName().str()) && f.getName().startswith("_Z"))
+      missing.push_back(llvm::demangle(f.getName().str()));
+  if (!missing.empty())
+    throw std::runtime_error(fmt::format(
+        "{}: OpenCL built-in{} not available to the native builds yet: {}",
+        module.getSourceFileName(), missing.size() == 1 ? "" : "s", fmt::join(missing, ", ")));
+}
+
+void optimize(llvm::Module& module) {
+  llvm::LoopAnalysisManager lam;
+  llvm::FunctionAnalysisManager fam;
+  llvm::CGSCCAnalysisManager cgam;
+  llvm::ModuleAnalysisManager mam;
+  llvm::PassBuilder builder;
+  builder.registerModuleAnalyses(mam);
+  builder.registerCGSCCAnalyses(cgam);
+  builder.registerFunctionAnalyses(fam);
+  builder.registerLoopAnalyses(lam);
+  builder.crossRegisterProxies(lam, fam, cgam, mam);
+  llvm::ModulePassManager passes = builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+  passes.run(module, mam);
+}
+
+// `void tf_launch.F(ptr args)`: loads each parameter from args[i] and calls F.
+void add_launch_entry(llvm::Function& kernel, const std::string& symbol) {
+  llvm::Module& module = *kernel.getParent();
+  llvm::LLVMContext& context = module.getContext();
+  auto* pointer = llvm::PointerType::get(context, 0);
+  auto* entry = llvm::Function::Create(
+      llvm::FunctionType::get(llvm::Type::getVoidTy(context), {pointer}, false),
+      llvm::GlobalValue::ExternalLinkage, symbol, module);
+  llvm::IRBuilder<> b(llvm::BasicBlock::Create(context, "entry", entry));
+  std::vector<llvm::Value*> args;
+  for (llvm::Argument& param : kernel.args()) {
+    llvm::Value* slot = b.CreateLoad(
+        pointer, b.CreateConstGEP1_64(pointer, entry->getArg(0), param.getArgNo()));
+    if (param.hasByValAttr())
+      args.push_back(b.CreateAddrSpaceCast(slot, param.getType()));
+    else
+      args.push_back(b.CreateLoad(param.getType(), slot));
+  }
+  llvm::CallInst* call = b.CreateCall(kernel.getFunctionType(), &kernel, args);
+  call->setCallingConv(kernel.getCallingConv());
+  b.CreateRetVoid();
+}
+
+std::string printed(const llvm::Module& module) {
+  std::string text;
+  llvm::raw_string_ostream out(text);
+  module.print(out, nullptr);
+  return text;
+}
+
+}  // namespace
+
+std::string_view sdk_build_name(SdkBuild build) {
+  switch (build) {
+    case SdkBuild::golden:
+      return "golden";
+    case SdkBuild::ir:
+      return "ir";
+    case SdkBuild::timed:
+      return "timed";
+  }
+  return "?";
+}
+
+std::vector<const SdkEntry*> SdkNative::entries_of(const std::string& kernel) const {
+  std::vector<const SdkEntry*> found;
+  for (const SdkEntry& e : entries)
+    if (e.kernel == kernel) found.push_back(&e);
+  return found;
+}
+
+void* SdkNative::channel_address(const std::string& channel) const {
+  return object->symbol((channel_prefix + channel).c_str());
+}
+
+void SdkNative::bind(ChannelFn channel, WorkItemFn work_item, BarrierFn barrier) const {
+  object->function<void(ChannelFn, WorkItemFn, BarrierFn)>("tf_sdk_bind_runtime")(
+      channel, work_item, barrier);
+}
+
+SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
+  SdkModule m = compile_sdk_source(source);
+  llvm::Module& module = *m.module;
+  SdkNative native;
+  native.build = build;
+  native.program = m.program;
+  if (build != SdkBuild::golden) prepare_for_hls(m);
+
+  std::optional<DesignEstimate> estimate;
+  if (build == SdkBuild::timed)
+    estimate = estimate_sdk_module(source.file.stem().string(), module);
+  native.sites = lower_channel_ops_to_runtime(module, m.program);
+  if (llvm::Function* runtime = module.getFunction(runtime_channel_fn))
+    runtime->setName("tf_sdk_channel");
+  if (estimate) {
+    std::set<std::string> ndrange;
+    for (const llvm::Function& f : module) {
+      if (!is_kernel(f)) continue;
+      const std::string name = f.getName().str();
+      const model::KernelInfo* k = m.program.kernel(name.substr(0, name.rfind(".cu")));
+      if (k && !k->single_work_item()) ndrange.insert(name);
+    }
+    instrument_for_timing(module, *estimate, ndrange);
+  }
+
+  for (llvm::Function& f : module) {
+    if (!is_kernel(f)) continue;
+    const std::string name = f.getName().str();
+    SdkEntry entry{name, name, 0, "tf_launch." + name};
+    if (const size_t dot = name.rfind(".cu"); dot != std::string::npos && build != SdkBuild::golden) {
+      entry.kernel = name.substr(0, dot);
+      entry.compute_unit = std::stoi(name.substr(dot + 3));
+    }
+    native.entries.push_back(entry);
+  }
+  for (const SdkEntry& entry : native.entries)
+    add_launch_entry(*module.getFunction(entry.function), entry.launch_symbol);
+  native.uses_barriers = define_work_item_functions(module);
+  define_channel_storage(module, m.program);
+  retarget_to_host(module);
+  link_builtins(module);
+  check_resolved(module);
+  optimize(module);
+
+  const auto shim = threefold_source_dir() / "model" / "native" / "sdk_shim.c";
+  const std::string key = fmt::format(
+      "sdk-{}-{}-{:016x}", source.file.stem().string(), sdk_build_name(build),
+      content_hash(printed(module), content_hash(read_text_file(shim))));
+  native.object = SharedObject::load_or_build("sdk", key, [&](const std::filesystem::path& stem) {
+    compile_to_shared_object(module, stem, {shim});
+  });
+  return native;
+}
+
+}  // namespace threefold::model
