@@ -101,7 +101,8 @@ target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs t
 
 # Users' kernel files behind the launch seam (backends/kernel_backend.hpp): golden and ir on the
 # thread runtime, the cycle model.
-add_library(threefold_sdk_backends STATIC golden/sdk_golden_backend.cpp model_cycle/sdk_model_backend.cpp)
+add_library(threefold_sdk_backends STATIC backends/kernel_arguments.cpp golden/sdk_golden_backend.cpp
+            model_cycle/sdk_model_backend.cpp)
 target_include_directories(threefold_sdk_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_sdk_backends PUBLIC threefold_model threefold_runtime threefold_cycle
                       PRIVATE threefold_warnings)

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "backends/kernel_arguments.hpp"
 #include "native/sdk_native_build.hpp"
 #include "runtime/thread_runtime.hpp"
 
@@ -19,19 +20,12 @@ unsigned long answer_work_item(int query, unsigned dimension) {
   return tf_rt_work_item(query, dimension);
 }
 
-// Storage a kernel's parameters point at while it runs: values aligned for any vector load.
-struct alignas(64) ArgumentSlot {
-  std::byte bytes[128];
-};
-
 // One invocation of a kernel function (one compute unit of a launch).
 struct PreparedLaunch {
   const model::SdkEntry* entry = nullptr;
   std::string name;  // for reports: "consumer" or "consumer[2]"
   int compute_id[3] = {0, 0, 0};
-  std::vector<ArgumentSlot> slots;
-  std::vector<std::unique_ptr<std::byte[]>> locals;
-  std::vector<void*> pointers;  // args[i] for the entry point
+  std::unique_ptr<NativeArguments> args;
   std::optional<runtime::NdRange> range;
 };
 
@@ -89,32 +83,8 @@ class SdkThreadBackend final : public KernelBackend {
                                  : display_name(entry->function);
       set_compute_id(*kernel, units > 1 ? unit : 0, prepared->compute_id);
       prepared->range = launch.range;
-      prepared->slots.resize(launch.args.size());
-      for (size_t i = 0; i < launch.args.size(); ++i) {
-        const KernelArg& arg = launch.args[i];
-        ArgumentSlot& slot = prepared->slots[i];
-        void* pointer = nullptr;
-        switch (arg.kind) {
-          case KernelArg::Kind::buffer:
-            pointer = arg.buffer.data();
-            break;
-          case KernelArg::Kind::local_bytes:
-            prepared->locals.push_back(std::make_unique<std::byte[]>(arg.local_bytes));
-            pointer = prepared->locals.back().get();
-            break;
-          case KernelArg::Kind::host_pipe:
-            pointer = stream_address(arg.name, 0);
-            break;
-          case KernelArg::Kind::value:
-            if (arg.value.size() > sizeof slot.bytes)
-              throw std::invalid_argument(fmt::format("argument {} of {}: {} bytes is too large",
-                                                      i, launch.kernel, arg.value.size()));
-            std::memcpy(slot.bytes, arg.value.data(), arg.value.size());
-            break;
-        }
-        if (arg.kind != KernelArg::Kind::value) std::memcpy(slot.bytes, &pointer, sizeof pointer);
-        prepared->pointers.push_back(slot.bytes);
-      }
+      prepared->args = std::make_unique<NativeArguments>(
+          launch.args, [this](const std::string& pipe) { return stream_address(pipe, 0); });
       invocations.push_back(std::move(prepared));
     }
     queues_[launch.queue].push_back(std::move(invocations));
@@ -181,7 +151,7 @@ class SdkThreadBackend final : public KernelBackend {
   void run(PreparedLaunch& l) {
     std::copy(l.compute_id, l.compute_id + 3, current_compute_unit);
     auto* entry = native_.object->function<Entry>(l.entry->launch_symbol.c_str());
-    void** args = l.pointers.data();
+    void** args = l.args->pointers();
     if (l.range)
       runtime::run_work_items(*l.range, {native_.uses_barriers, 256 * 1024},
                               [&] { entry(args); });

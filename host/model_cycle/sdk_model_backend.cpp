@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "backends/kernel_arguments.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "cycle/timing_table.hpp"
 #include "estimator/channel_graph.hpp"
@@ -16,16 +17,10 @@ namespace {
 
 constexpr int host_pipe_depth = 16;
 
-struct alignas(64) ArgumentSlot {
-  std::byte bytes[128];
-};
-
 struct Invocation {
   const model::SdkEntry* entry = nullptr;
   std::string name;  // the CycleSim kernel: "consumer[2]"
-  std::vector<ArgumentSlot> slots;
-  std::vector<std::unique_ptr<std::byte[]>> locals;
-  std::vector<void*> pointers;
+  std::unique_ptr<NativeArguments> args;
   std::optional<runtime::NdRange> range;
   int simd = 1;
   int latency_cycles = 0;
@@ -68,34 +63,9 @@ class SdkModelBackend final : public KernelBackend {
       inv->entry = entries[unit];
       inv->name = model::display_kernel_name(entries[unit]->function);
       inv->simd = kernel->simd_work_items;
-      if (launch.range) {
-        // Compute units take the work-groups in turn: unit u runs groups u, u + N, ...
-        inv->range = launch.range;
-      }
-      inv->slots.resize(launch.args.size());
-      for (size_t i = 0; i < launch.args.size(); ++i) {
-        const KernelArg& arg = launch.args[i];
-        void* pointer = nullptr;
-        switch (arg.kind) {
-          case KernelArg::Kind::buffer:
-            pointer = arg.buffer.data();
-            break;
-          case KernelArg::Kind::local_bytes:
-            inv->locals.push_back(std::make_unique<std::byte[]>(arg.local_bytes));
-            pointer = inv->locals.back().get();
-            break;
-          case KernelArg::Kind::host_pipe:
-            pointer = pipe_token(arg.name);
-            break;
-          case KernelArg::Kind::value:
-            std::memcpy(inv->slots[i].bytes, arg.value.data(),
-                        std::min(arg.value.size(), sizeof inv->slots[i].bytes));
-            break;
-        }
-        if (arg.kind != KernelArg::Kind::value)
-          std::memcpy(inv->slots[i].bytes, &pointer, sizeof pointer);
-        inv->pointers.push_back(inv->slots[i].bytes);
-      }
+      inv->range = launch.range;
+      inv->args = std::make_unique<NativeArguments>(
+          launch.args, [this](const std::string& pipe) { return pipe_token(pipe); });
       invocations.push_back(std::move(inv));
     }
     if (launch.range && invocations.size() > 1)
@@ -180,7 +150,7 @@ class SdkModelBackend final : public KernelBackend {
  private:
   void run(Invocation& inv) {
     auto* entry = native_.object->function<void(void**)>(inv.entry->launch_symbol.c_str());
-    void** args = inv.pointers.data();
+    void** args = inv.args->pointers();
     // SystemC's processes share one thread, so the executor's per-thread state cannot tell them
     // apart: a single work-item answers the executor's defaults (ids 0, sizes 1) by itself.
     if (!inv.range) {

@@ -315,33 +315,13 @@ FifoEntry CycleSim::pop(Channel& c) {
 }
 
 Int4 CycleSim::kernel_read(void* channel, int site) {
-  Kernel& k = *current_;
-  flush(k);
-  Channel& c = channel_at(channel, k.module, site);
-  for (;;) {
-    if (!c.queue.empty()) {
-      const uint64_t visible = c.queue.front().visible_cycle;
-      if (visible <= now_cycles()) break;
-      // Written this cycle: readable from the next one.
-      const uint64_t start = now_cycles();
-      wait_cycles(visible - start);
-      current_ = &k;
-      k.stats.stalled_cycles_by_channel[c.name + " (read)"] += visible - start;
-      continue;
-    }
-    stall(k, c, false, site);
-  }
-  const FifoEntry entry = pop(c);
-  k.origin_cycle = entry.origin_cycle;
-  return entry.value;
+  Int4 value;
+  kernel_channel(0, channel, &value, sizeof value, site);
+  return value;
 }
 
 void CycleSim::kernel_write(void* channel, Int4 value, int site) {
-  Kernel& k = *current_;
-  flush(k);
-  Channel& c = channel_at(channel, k.module, site);
-  while (c.queue.size() >= size_t(c.depth)) stall(k, c, true, site);
-  push(c, &value, sizeof value, k.origin_cycle);
+  kernel_channel(2, channel, &value, sizeof value, site);
 }
 
 int CycleSim::kernel_channel(int op, void* channel, void* value, int bytes, int site) {

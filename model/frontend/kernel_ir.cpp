@@ -27,9 +27,7 @@ KernelIr::~KernelIr() {
   module.reset();  // the module must go before its context
 }
 
-namespace {
-
-void run_pipeline(llvm::Module& module, const std::string& pipeline) {
+void run_pass_pipeline(llvm::Module& module, const std::string& pipeline) {
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
   llvm::CGSCCAnalysisManager cgam;
@@ -45,6 +43,8 @@ void run_pipeline(llvm::Module& module, const std::string& pipeline) {
     throw std::logic_error("bad pass pipeline: " + llvm::toString(std::move(error)));
   passes.run(module, mam);
 }
+
+namespace {
 
 bool asks_for_unrolling(llvm::MDNode* loop_id) {
   if (!loop_id) return false;
@@ -95,12 +95,12 @@ void apply_hls_transforms(llvm::Module& module) {
     function.addFnAttr(llvm::Attribute::AlwaysInline);
   }
   for (llvm::Function& function : module) function.removeFnAttr(llvm::Attribute::OptimizeNone);
-  run_pipeline(module,
+  run_pass_pipeline(module,
                "always-inline,function(sroa,mem2reg,instcombine,simplifycfg,loop-simplify,lcssa)");
   forbid_unasked_unrolling(module);
   // Unrolling as asked; no vectoriser runs. No reassociation either: it would rewrite an
   // unrolled walk's shared base + k into (base' + k) + y * W, one adder per unrolled access.
-  run_pipeline(module,
+  run_pass_pipeline(module,
                "function(loop(loop-rotate),loop-unroll<O3;no-partial;no-runtime;no-upperbound;"
                "no-profile-peeling>,sroa,instcombine,early-cse,simplifycfg,loop-simplify)");
 }

@@ -29,6 +29,9 @@ struct KernelIr {
 KernelIr compile_kernel_ir(const std::filesystem::path& source,
                            const std::map<std::string, std::string>& defines);
 
+// Runs an LLVM pass pipeline in its textual form ("default<O2>", "mem2reg,instcombine").
+void run_pass_pipeline(llvm::Module& module, const std::string& pipeline);
+
 // The HLS-style transformations, in place (exposed for tests that start from their own IR).
 void apply_hls_transforms(llvm::Module& module);
 

@@ -9,7 +9,6 @@
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
 #include <llvm/Linker/Linker.h>
-#include <llvm/Passes/PassBuilder.h>
 #include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/raw_ostream.h>
 
@@ -17,6 +16,7 @@
 #include <stdexcept>
 
 #include "estimator/design_estimate.hpp"
+#include "frontend/kernel_ir.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "native/native_module.hpp"
 #include "support/content_hash.hpp"
@@ -136,21 +136,6 @@ void check_resolved(const llvm::Module& module) {
         module.getSourceFileName(), missing.size() == 1 ? "" : "s", fmt::join(missing, ", ")));
 }
 
-void optimize(llvm::Module& module) {
-  llvm::LoopAnalysisManager lam;
-  llvm::FunctionAnalysisManager fam;
-  llvm::CGSCCAnalysisManager cgam;
-  llvm::ModuleAnalysisManager mam;
-  llvm::PassBuilder builder;
-  builder.registerModuleAnalyses(mam);
-  builder.registerCGSCCAnalyses(cgam);
-  builder.registerFunctionAnalyses(fam);
-  builder.registerLoopAnalyses(lam);
-  builder.crossRegisterProxies(lam, fam, cgam, mam);
-  llvm::ModulePassManager passes = builder.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
-  passes.run(module, mam);
-}
-
 // `void tf_launch.F(ptr args)`: loads each parameter from args[i] and calls F.
 void add_launch_entry(llvm::Function& kernel, const std::string& symbol) {
   llvm::Module& module = *kernel.getParent();
@@ -253,7 +238,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   retarget_to_host(module);
   link_builtins(module);
   check_resolved(module);
-  optimize(module);
+  run_pass_pipeline(module, "default<O2>");
 
   const auto shim = threefold_source_dir() / "model" / "native" / "sdk_shim.c";
   const std::string key = fmt::format(
