@@ -23,6 +23,14 @@ add_library(threefold_model STATIC
   estimator/cost_model.cpp
   estimator/estimate.cpp
   estimator/design_estimate.cpp
+  estimator/addresses.cpp
+  estimator/channel_fifos.cpp
+  estimator/fmax.cpp
+  estimator/ir_facts.cpp
+  estimator/ir_queries.cpp
+  estimator/memories.cpp
+  estimator/resources.cpp
+  estimator/schedule.cpp
   native/native_module.cpp
   native/sdk_native_build.cpp
   native/instrument.cpp

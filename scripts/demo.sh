@@ -42,3 +42,6 @@ echo "== a kernel file in the Intel SDK's own syntax (threefold check, then its 
 echo
 echo "== the same kernel file driven by a testbench file on golden, ir and the cycle model"
 "$tf" verify --testbench tests/testbenches/compute_units.yaml
+echo
+echo "== and its channels sized on the cycle model (threefold depths --testbench)"
+"$tf" depths --testbench tests/testbenches/autorun_stage.yaml --max-depth 64

@@ -8,7 +8,8 @@ target_link_libraries(threefold_testbench_file PUBLIC threefold_io threefold_fro
                       PRIVATE yaml-cpp threefold_warnings)
 
 # A testbench file's host program through the launch seam, on any backend.
-add_library(threefold_testbench_runner STATIC runner/testbench_run.cpp)
+add_library(threefold_testbench_runner STATIC runner/testbench_depths.cpp runner/testbench_run.cpp
+            runner/verdict.cpp)
 target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file threefold_sdk_backends
                       PRIVATE threefold_warnings)
 
@@ -73,25 +74,29 @@ gtest_discover_tests(rtl_tests TEST_PREFIX "cosim/" DISCOVERY_TIMEOUT 30 NO_PRET
                      PROPERTIES LABELS cosim TIMEOUT 120)
 
 # Co-simulation runs (label cosim), each its own process: one SystemC elaboration per process.
+# threefold_cosim_test(NAME TIMEOUT T STATUS S ARGS ...): threefold-cosim exits with status S
+# (0 identical and within tolerance, 3 events differ, 4 cycles differ).
 function(threefold_cosim_test name)
-  cmake_parse_arguments(T "" "TIMEOUT;PASS" "ARGS" ${ARGN})
-  add_test(NAME cosim/${name} COMMAND threefold-cosim ${T_ARGS})
-  set_tests_properties(cosim/${name} PROPERTIES LABELS cosim TIMEOUT ${T_TIMEOUT}
-                       PASS_REGULAR_EXPRESSION "${T_PASS}" FAIL_REGULAR_EXPRESSION "DIFFER")
+  cmake_parse_arguments(T "" "TIMEOUT;STATUS" "ARGS" ${ARGN})
+  add_test(NAME cosim/${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${T_STATUS}
+                   -P ${CMAKE_SOURCE_DIR}/tests/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold-cosim> ${T_ARGS})
+  set_tests_properties(cosim/${name} PROPERTIES LABELS cosim TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-set(cosim_identical "level events +[0-9,]+ \\(golden [0-9,]+\\): bit-identical to golden")
-threefold_cosim_test(level_producer_nstlogo TIMEOUT 120 PASS "${cosim_identical}"
+threefold_cosim_test(level_producer_nstlogo TIMEOUT 120 STATUS 0
   ARGS --no-model --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
-threefold_cosim_test(level_producer_bundled_scene TIMEOUT 300 PASS "${cosim_identical}"
+threefold_cosim_test(level_producer_bundled_scene TIMEOUT 300 STATUS 0
   ARGS --no-model ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
 # At the II the estimator gives the kernel's loop, the RTL's cycles must match the model's.
-threefold_cosim_test(level_producer_cycles_match_the_model_at_the_kernels_ii TIMEOUT 300
-  PASS "${cosim_identical}(.|\n)*RTL / model = [0-9.]+ \\(within 10%\\)"
+threefold_cosim_test(level_producer_cycles_match_the_model_at_the_kernels_ii TIMEOUT 300 STATUS 0
   ARGS --rtl-ii 4 ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
-threefold_cosim_test(area_yosys_beside_the_estimator TIMEOUT 300
-  PASS "level_producer.sv +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +kernel combinedPixelProducer +[0-9]+ +[0-9]+"
-  ARGS --area)
+# On nstlogo the RTL's cycles are 0.938 of the model's: within 10%, beyond a 1% tolerance,
+# which exits 4.
+threefold_cosim_test(level_producer_cycles_beyond_tolerance TIMEOUT 300 STATUS 4
+  ARGS --tolerance 0.01 --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
+threefold_cosim_test(area_yosys_beside_the_estimator TIMEOUT 300 STATUS 0 ARGS --area)
 add_dependencies(threefold-cosim bundled_scene)
 
 # Every RTL file lint-clean under verilator -Wall, at the parameters the builds use.

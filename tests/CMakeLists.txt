@@ -210,6 +210,8 @@ foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 loc
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
+testbench_golden(syntax_error 1)
+testbench_golden(argument_mismatch 1)
 # DESIGN 8: no folder includes from a layer above it.
 add_test(NAME layers/no_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_layers.cmake)
@@ -222,3 +224,15 @@ add_test(NAME testbench/sdk_autorun_deadlock_model
                  -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/autorun_deadlock.yaml
                     --target model)
 set_tests_properties(testbench/sdk_autorun_deadlock_model PROPERTIES LABELS model TIMEOUT 120)
+# depths --testbench: the channel sizes a user's kernels need, found on the cycle model.
+add_test(NAME testbench/sdk_depths_autorun_stage
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_depths_autorun_stage.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> depths --testbench tests/testbenches/autorun_stage.yaml
+                    --max-depth 64)
+set_tests_properties(testbench/sdk_depths_autorun_stage PROPERTIES LABELS model TIMEOUT 120)
+
+threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
+  SOURCES model/sdk_model_timing_test.cpp
+  LIBS threefold_testbench_runner)

@@ -11,6 +11,9 @@
 #include "cli/commands.hpp"
 #include "cli/stereo_options.hpp"
 #include "cycle/depth_search.hpp"
+#include "file/testbench_file.hpp"
+#include "frontend/sdk_frontend.hpp"
+#include "runner/testbench_depths.hpp"
 
 namespace threefold::cli {
 namespace {
@@ -23,46 +26,11 @@ struct DepthsArgs {
   double fraction = 0.99;
   size_t limit_events = 0;
   std::filesystem::path json;
+  std::filesystem::path testbench;
 };
 
-void run_depths(DepthsArgs& args) {
-  auto recording = load_stereo_recording(args.inputs, args.read);
-  adopt_sensor_size(recording, args.spec.config.params);
-  if (args.limit_events > 0 && recording.events.size() > args.limit_events)
-    recording.events.resize(args.limit_events);
-  args.spec.target = Target::model;
-  args.spec.model.waves.clear();
-
-  // The channels, and their declared depths, from one run as declared.
-  const RunOutcome declared = run_design(args.spec, recording.events);
-  std::map<std::string, int> depths;
-  for (const auto& c : declared.timing->channels) depths[c.name] = c.depth;
-  fmt::print("threefold depths: design {}, {} input events, {} channel{}\n", args.spec.design,
-             with_commas(recording.events.size()), depths.size(), depths.size() == 1 ? "" : "s");
-  if (depths.empty()) {
-    fmt::print("  the design has no channels\n");
-    return;
-  }
-  fmt::print("  as declared: {} cycles ({:.3f} ms modelled)\n", declared.timing->total_cycles,
-             declared.timing->modelled_s() * 1e3);
-  const bool progress = isatty(STDERR_FILENO);
-  int trial_number = 0;
-  const model::DepthTrial trial = [&](const std::map<std::string, int>& trial_depths) {
-    RunSpec spec = args.spec;
-    spec.model.depths = trial_depths;
-    if (progress) {
-      std::string shown;
-      for (const auto& [name, depth] : trial_depths) shown += fmt::format(" {}={}", name, depth);
-      fmt::print(stderr, "trial {}:{}        \r", ++trial_number, shown);
-    }
-    try {
-      return std::optional<uint64_t>(run_design(spec, recording.events).timing->total_cycles);
-    } catch (const model::DeadlockError&) {
-      return std::optional<uint64_t>();
-    }
-  };
-  const auto found = model::search_depths(trial, depths, args.max_depth, args.fraction);
-  if (progress) fmt::print(stderr, "{:60}\r", "");
+// The table of found depths (and its JSON), for a design or a testbench.
+void print_depths(const std::vector<model::ChannelDepths>& found, const DepthsArgs& args) {
   fmt::print("  {:<12} {:>9} {:>16} {:>20} {:>16} {:>7}\n", "channel", "declared",
              "deadlock-free at", fmt::format("{:.0f}% throughput at", args.fraction * 100),
              fmt::format("cycles at {}", args.max_depth), "trials");
@@ -89,6 +57,79 @@ void run_depths(DepthsArgs& args) {
   }
 }
 
+void show_trial(const std::map<std::string, int>& depths, int& trial_number) {
+  std::string shown;
+  for (const auto& [name, depth] : depths) shown += fmt::format(" {}={}", name, depth);
+  fmt::print(stderr, "trial {}:{}        \r", ++trial_number, shown);
+}
+
+void run_testbench_depths(DepthsArgs& args) {
+  testbench::Testbench tb = testbench::read_testbench(args.testbench);
+  const model::SdkModule parsed =
+      model::compile_sdk_source({tb.kernel_files.front(), tb.defines, tb.include_dirs});
+  testbench::check_against_program(tb, parsed.program);
+  const bool progress = isatty(STDERR_FILENO);
+  int trial_number = 0;
+  const auto found = testbench::search_testbench_depths(
+      tb, parsed.program, args.max_depth, args.fraction,
+      [&](const std::map<std::string, int>& depths) {
+        if (progress) show_trial(depths, trial_number);
+      });
+  if (progress) fmt::print(stderr, "{:60}\r", "");
+  fmt::print("threefold depths: testbench {}, {} channel{}\n", args.testbench.filename().string(),
+             found.declared.size(), found.declared.size() == 1 ? "" : "s");
+  if (found.declared_cycles)
+    fmt::print("  as declared: {} cycles\n", *found.declared_cycles);
+  else
+    fmt::print("  as declared: deadlocks\n");
+  print_depths(found.channels, args);
+}
+
+void run_depths(DepthsArgs& args) {
+  if (!args.testbench.empty()) {
+    if (!args.inputs.empty())
+      throw CLI::ValidationError("--testbench", "give a testbench file or LEFT RIGHT, not both");
+    run_testbench_depths(args);
+    return;
+  }
+  if (args.inputs.empty())
+    throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
+  auto recording = load_stereo_recording(args.inputs, args.read);
+  adopt_sensor_size(recording, args.spec.config.params);
+  if (args.limit_events > 0 && recording.events.size() > args.limit_events)
+    recording.events.resize(args.limit_events);
+  args.spec.target = Target::model;
+  args.spec.model.waves.clear();
+
+  // The channels, and their declared depths, from one run as declared.
+  const RunOutcome declared = run_design(args.spec, recording.events);
+  std::map<std::string, int> depths;
+  for (const auto& c : declared.timing->channels) depths[c.name] = c.depth;
+  fmt::print("threefold depths: design {}, {} input events, {} channel{}\n", args.spec.design,
+             with_commas(recording.events.size()), depths.size(), depths.size() == 1 ? "" : "s");
+  if (depths.empty()) {
+    fmt::print("  the design has no channels\n");
+    return;
+  }
+  fmt::print("  as declared: {} cycles ({:.3f} ms modelled)\n", declared.timing->total_cycles,
+             declared.timing->modelled_s() * 1e3);
+  const bool progress = isatty(STDERR_FILENO);
+  int trial_number = 0;
+  const model::DepthTrial trial = [&](const std::map<std::string, int>& trial_depths) {
+    RunSpec spec = args.spec;
+    spec.model.depths = trial_depths;
+    if (progress) show_trial(trial_depths, trial_number);
+    try {
+      return std::optional<uint64_t>(run_design(spec, recording.events).timing->total_cycles);
+    } catch (const model::DeadlockError&) {
+      return std::optional<uint64_t>();
+    }
+  };
+  const auto found = model::search_depths(trial, depths, args.max_depth, args.fraction);
+  if (progress) fmt::print(stderr, "{:60}\r", "");
+  print_depths(found, args);
+}
+
 }  // namespace
 
 void add_depths_command(CLI::App& app) {
@@ -102,10 +143,10 @@ void add_depths_command(CLI::App& app) {
       "Examples:\n"
       "  threefold depths --design channels scene/left.dat scene/right.dat\n"
       "  threefold depths --design hostpipes --limit-events 20000 --max-depth 256 "
-      "scene/left.dat scene/right.dat");
+      "scene/left.dat scene/right.dat\n"
+      "  threefold depths --testbench tests/testbenches/autorun_stage.yaml --max-depth 64");
   cmd->add_option("inputs", args->inputs, "LEFT RIGHT, or one stereo file")
-      ->required()
-      ->expected(1, 2)
+      ->expected(0, 2)
       ->check(CLI::ExistingFile);
   args->spec.design = "channels";
   cmd->add_option("--design", args->spec.design, "Design whose channels to size")
@@ -119,6 +160,9 @@ void add_depths_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--limit-events", args->limit_events, "Use only the first N input events");
   cmd->add_option("--json", args->json, "Also write the depths as JSON");
+  cmd->add_option("--testbench", args->testbench,
+                  "Size the channels of a testbench file's kernels instead of a design's")
+      ->check(CLI::ExistingFile);
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
   add_model_options(*cmd, args->spec.model);

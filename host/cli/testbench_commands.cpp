@@ -14,6 +14,7 @@
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
 #include "runner/testbench_run.hpp"
+#include "runner/verdict.hpp"
 #include "runtime/thread_runtime.hpp"
 #include "support/content_hash.hpp"
 #include "support/text_file.hpp"
@@ -24,7 +25,9 @@ namespace {
 using testbench::Testbench;
 using testbench::TestbenchRun;
 
-[[noreturn]] void exit_with(TestbenchStatus status) { throw ExitStatus{int(status)}; }
+using testbench::VerifyStatus;
+
+[[noreturn]] void exit_with(VerifyStatus status) { throw ExitStatus{int(status)}; }
 
 std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Testbench& tb,
                                             const TestbenchCommand& command) {
@@ -37,93 +40,6 @@ std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Tes
       "target {}: a testbench runs on golden, ir or model (pocl: not supported yet for users' "
       "kernel files)",
       target));
-}
-
-const testbench::BufferSpec& spec_of(const Testbench& tb, const std::string& name) {
-  return *tb.buffer(name);
-}
-
-// "out[3] = 7 (golden) vs 9 (model)": the first element that differs.
-std::string first_difference(const Testbench& tb, const std::string& name,
-                             const std::vector<std::byte>& a, const std::vector<std::byte>& b,
-                             const std::string& target_a, const std::string& target_b) {
-  const testbench::ElementType& type = spec_of(tb, name).type;
-  const size_t element = size_t(type.bytes());
-  if (a.size() != b.size())
-    return fmt::format("{}: {} bytes ({}) vs {} bytes ({})", name, a.size(), target_a, b.size(),
-                       target_b);
-  for (size_t at = 0; at < a.size(); ++at) {
-    if (a[at] == b[at]) continue;
-    const size_t index = at / element;
-    auto show = [&](const std::vector<std::byte>& bytes) {
-      std::string lanes;
-      const size_t lane_bytes = size_t(type.scalar_bytes());
-      for (int lane = 0; lane < type.lanes; ++lane) {
-        const size_t offset = index * element + size_t(lane) * lane_bytes;
-        int64_t value = 0;
-        std::memcpy(&value, bytes.data() + offset, std::min<size_t>(lane_bytes, 8));
-        if (type.is_float() && lane_bytes == 4) {
-          float f;
-          std::memcpy(&f, bytes.data() + offset, 4);
-          lanes += fmt::format("{}{}", lane ? ", " : "", f);
-        } else if (type.is_float()) {
-          double d;
-          std::memcpy(&d, bytes.data() + offset, 8);
-          lanes += fmt::format("{}{}", lane ? ", " : "", d);
-        } else {
-          if (type.is_signed() && lane_bytes < 8) {
-            const int shift = int(64 - 8 * lane_bytes);
-            value = int64_t(uint64_t(value) << shift) >> shift;
-          }
-          lanes += fmt::format("{}{}", lane ? ", " : "", value);
-        }
-      }
-      return type.lanes > 1 ? "(" + lanes + ")" : lanes;
-    };
-    return fmt::format("{}[{}] = {} ({}) vs {} ({})", name, index, show(a), target_a, show(b),
-                       target_b);
-  }
-  return "";
-}
-
-void write_dump(const Testbench& tb, const testbench::DumpSpec& dump,
-                const std::vector<std::byte>& bytes) {
-  std::ofstream out(dump.file, std::ios::binary);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot write {}", dump.place.str(),
-                                                 dump.file.string()));
-  if (dump.file.extension() != ".csv") {
-    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-    return;
-  }
-  const testbench::ElementType& type = spec_of(tb, dump.buffer).type;
-  const size_t element = size_t(type.bytes()), lane_bytes = size_t(type.scalar_bytes());
-  for (size_t index = 0; index * element < bytes.size(); ++index) {
-    for (int lane = 0; lane < type.lanes; ++lane) {
-      const std::byte* p = bytes.data() + index * element + size_t(lane) * lane_bytes;
-      if (lane) out << ',';
-      if (type.is_float() && lane_bytes == 4) {
-        float f;
-        std::memcpy(&f, p, 4);
-        out << fmt::format("{}", f);
-      } else if (type.is_float()) {
-        double d;
-        std::memcpy(&d, p, 8);
-        out << fmt::format("{}", d);
-      } else {
-        uint64_t raw = 0;
-        std::memcpy(&raw, p, lane_bytes);
-        if (type.is_signed() && lane_bytes < 8) {
-          const int shift = int(64 - 8 * lane_bytes);
-          out << (int64_t(raw << shift) >> shift);
-        } else if (type.is_signed()) {
-          out << int64_t(raw);
-        } else {
-          out << raw;
-        }
-      }
-    }
-    out << '\n';
-  }
 }
 
 }  // namespace
@@ -146,14 +62,14 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       run = testbench::run_testbench(tb, parsed.program, *backend, target);
     } catch (const runtime::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}\n", target, e.what());
-      exit_with(TestbenchStatus::deadlock);
+      exit_with(VerifyStatus::deadlock);
     } catch (const model::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}", target, e.what());
-      exit_with(TestbenchStatus::deadlock);
+      exit_with(VerifyStatus::deadlock);
     } catch (const runtime::TimeoutError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
       std::fflush(stdout);
-      std::_Exit(int(TestbenchStatus::timeout));  // a spinning kernel thread cannot be joined
+      std::_Exit(int(VerifyStatus::timeout));  // a spinning kernel thread cannot be joined
     }
     fmt::print("{}: {}\n", target, run.execution_mode);
     // Only what does not depend on the machine is printed (wall times go to --json): the
@@ -186,33 +102,13 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
   }
 
   for (const testbench::DumpSpec& dump : tb.dumps) {
-    write_dump(tb, dump, runs.front().buffers.at(dump.buffer));
+    testbench::write_dump(tb, dump, runs.front().buffers.at(dump.buffer));
     fmt::print("wrote {} (buffer {}, {})\n", dump.file.string(), dump.buffer, runs.front().target);
   }
-  bool identical = true;
-  for (const testbench::ExpectedFile& expected : tb.expected) {
-    const std::string text = read_text_file(expected.file);
-    const std::vector<std::byte> want(reinterpret_cast<const std::byte*>(text.data()),
-                                      reinterpret_cast<const std::byte*>(text.data()) + text.size());
-    for (const TestbenchRun& run : runs) {
-      const std::string difference = first_difference(tb, expected.buffer, want,
-                                                      run.buffers.at(expected.buffer), "expected",
-                                                      run.target);
-      if (difference.empty()) continue;
-      identical = false;
-      fmt::print("differs from {}: {}\n", expected.file.filename().string(), difference);
-    }
-  }
-  if (verify)
-    for (size_t i = 1; i < runs.size(); ++i)
-      for (const std::string& name : tb.compare) {
-        const std::string difference =
-            first_difference(tb, name, runs.front().buffers.at(name), runs[i].buffers.at(name),
-                             runs.front().target, runs[i].target);
-        if (difference.empty()) continue;
-        identical = false;
-        fmt::print("difference: {}\n", difference);
-      }
+  const testbench::Verdict verdict = testbench::judge(tb, runs);
+  for (const std::string& difference : verdict.differences)
+    fmt::print("difference: {}\n", difference);
+  const bool identical = verdict.identical();
   json["identical"] = identical;
   if (!command.json.empty()) {
     std::ofstream(command.json) << json.dump(2) << "\n";
@@ -223,7 +119,7 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
                                                fmt::join(command.targets, ", "),
                                                tb.expected.empty() ? "" : " and as expected")
                                  : std::string("verdict: DIFFERENCES (see above)"));
-  if (!identical) exit_with(TestbenchStatus::different);
+  if (!identical) exit_with(verdict.status());
 }
 
 }  // namespace threefold::cli

@@ -15,10 +15,7 @@ struct TestbenchCommand {
   std::filesystem::path json;
 };
 
-// Named exit statuses of these commands (main maps other errors to 1, usage to 2).
-enum class TestbenchStatus : int { ok = 0, error = 1, different = 3, deadlock = 4, timeout = 5 };
-
-// Prints the report; throws ExitStatus for a status other than ok.
+// Prints the report; throws ExitStatus with a testbench::VerifyStatus other than identical.
 void run_testbench_command(const TestbenchCommand& command, bool verify);
 
 }  // namespace threefold::cli

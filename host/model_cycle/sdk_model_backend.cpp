@@ -44,8 +44,8 @@ void model_barrier(unsigned flags) {
 
 class SdkModelBackend final : public KernelBackend {
  public:
-  SdkModelBackend(const model::SdkSource& source, const SdkModelOptions& options)
-      : native_(model::build_sdk_native(source, model::SdkBuild::timed)), options_(options) {}
+  SdkModelBackend(std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options)
+      : native_(std::move(native)), options_(options) {}
 
   std::string execution_mode() const override {
     return "cycle model: HLS-transformed IR, timed, kernels as SystemC threads on bounded FIFOs";
@@ -54,8 +54,8 @@ class SdkModelBackend final : public KernelBackend {
   void bind_stream(const HostStream& stream) override { streams_.push_back(stream); }
 
   void launch(const KernelLaunch& launch) override {
-    const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
-    const auto entries = native_.entries_of(launch.kernel);
+    const model::KernelInfo* kernel = native_->program.kernel(launch.kernel);
+    const auto entries = native_->entries_of(launch.kernel);
     if (!kernel || entries.empty()) throw std::invalid_argument("no kernel " + launch.kernel);
     std::vector<std::unique_ptr<Invocation>> invocations;
     for (size_t unit = 0; unit < entries.size(); ++unit) {
@@ -81,18 +81,18 @@ class SdkModelBackend final : public KernelBackend {
     sim_options.depth_overrides = options_.depths;
     model::CycleSim sim(sim_options);
     std::vector<model::ChannelSite> sites;
-    for (const model::RuntimeSite& s : native_.sites)
+    for (const model::RuntimeSite& s : native_->sites)
       sites.push_back({s.function, s.channel,
                        s.operation.find("read") != std::string::npos ? "read" : "write",
                        s.location, s.argument});
-    sim.attach_sdk(native_.object, sites, model::display_kernel_name);
-    native_.bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
+    sim.attach_sdk(native_->object, sites, model::display_kernel_name);
+    native_->bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
     cycles_counter =
-        static_cast<uint64_t*>(native_.object->symbol(model::cycles_counter_symbol));
-    for (const model::KernelTiming& k : model::read_timing_table(*native_.object).kernels)
+        static_cast<uint64_t*>(native_->object->symbol(model::cycles_counter_symbol));
+    for (const model::KernelTiming& k : model::read_timing_table(*native_->object).kernels)
       latency_[k.name] = k.straight_line_latency_cycles;
-    for (const model::ChannelInfo& c : native_.program.channels) {
-      auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
+    for (const model::ChannelInfo& c : native_->program.channels) {
+      auto* base = static_cast<std::byte*>(native_->channel_address(c.name));
       for (uint64_t i = 0; i < c.elements(); ++i)
         sim.declare_channel(base + i * c.payload_bytes, c.element_name(i),
                             c.depth > 0 ? c.depth : 1);
@@ -103,10 +103,10 @@ class SdkModelBackend final : public KernelBackend {
 
     BackendResult result;
     sim.run([&] {
-      for (const model::KernelInfo& k : native_.program.kernels)
+      for (const model::KernelInfo& k : native_->program.kernels)
         if (k.autorun)
-          for (const model::SdkEntry* e : native_.entries_of(k.name)) {
-            auto* fn = native_.object->function<void(void**)>(e->launch_symbol.c_str());
+          for (const model::SdkEntry* e : native_->entries_of(k.name)) {
+            auto* fn = native_->object->function<void(void**)>(e->launch_symbol.c_str());
             sim.launch_autorun(model::display_kernel_name(e->function), [fn] { fn(nullptr); });
           }
       for (const HostStream& s : streams_) {
@@ -149,7 +149,7 @@ class SdkModelBackend final : public KernelBackend {
 
  private:
   void run(Invocation& inv) {
-    auto* entry = native_.object->function<void(void**)>(inv.entry->launch_symbol.c_str());
+    auto* entry = native_->object->function<void(void**)>(inv.entry->launch_symbol.c_str());
     void** args = inv.args->pointers();
     // SystemC's processes share one thread, so the executor's per-thread state cannot tell them
     // apart: a single work-item answers the executor's defaults (ids 0, sizes 1) by itself.
@@ -159,7 +159,7 @@ class SdkModelBackend final : public KernelBackend {
     }
     drain_latency_cycles = latency_of(inv.entry->function);
     uint64_t issued = 0;
-    runtime::run_work_items(*inv.range, {native_.uses_barriers, 256 * 1024}, [&] {
+    runtime::run_work_items(*inv.range, {native_->uses_barriers, 256 * 1024}, [&] {
       entry(args);
       if (++issued % uint64_t(inv.simd) == 0) *cycles_counter += 1;
     });
@@ -173,13 +173,13 @@ class SdkModelBackend final : public KernelBackend {
   }
 
   const model::ChannelInfo* io_channel(const std::string& name) const {
-    for (const model::ChannelInfo& c : native_.program.channels)
+    for (const model::ChannelInfo& c : native_->program.channels)
       if (c.io == name) return &c;
     return nullptr;
   }
 
   void* stream_address(const std::string& name) {
-    if (const model::ChannelInfo* c = io_channel(name)) return native_.channel_address(c->name);
+    if (const model::ChannelInfo* c = io_channel(name)) return native_->channel_address(c->name);
     return pipe_token(name);
   }
 
@@ -189,7 +189,7 @@ class SdkModelBackend final : public KernelBackend {
     return token.get();
   }
 
-  model::SdkNative native_;
+  std::shared_ptr<const model::SdkNative> native_;
   SdkModelOptions options_;
   std::vector<HostStream> streams_;
   std::map<int, std::vector<std::vector<std::unique_ptr<Invocation>>>> queues_;
@@ -201,7 +201,14 @@ class SdkModelBackend final : public KernelBackend {
 
 std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,
                                                       const SdkModelOptions& options) {
-  return std::make_unique<SdkModelBackend>(source, options);
+  return make_sdk_model_backend(
+      std::make_shared<model::SdkNative>(model::build_sdk_native(source, model::SdkBuild::timed)),
+      options);
+}
+
+std::unique_ptr<KernelBackend> make_sdk_model_backend(
+    std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options) {
+  return std::make_unique<SdkModelBackend>(std::move(native), options);
 }
 
 }  // namespace threefold

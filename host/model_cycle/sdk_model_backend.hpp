@@ -17,6 +17,10 @@
 #include "backends/kernel_backend.hpp"
 #include "frontend/sdk_frontend.hpp"
 
+namespace threefold::model {
+struct SdkNative;
+}
+
 namespace threefold {
 
 struct SdkModelOptions {
@@ -26,5 +30,8 @@ struct SdkModelOptions {
 
 std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,
                                                       const SdkModelOptions& options);
+// One timed build shared by many runs (a depth search).
+std::unique_ptr<KernelBackend> make_sdk_model_backend(
+    std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options);
 
 }  // namespace threefold

@@ -9,6 +9,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/stereo_options.hpp"
+#include "cosim/cosim_verdict.hpp"
 #include "cosim/level_producer_cosim.hpp"
 #include "cosim/rtl_area.hpp"
 #include "designs/design_runner.hpp"
@@ -23,6 +24,7 @@ struct Args {
   CosimOptions options;
   ReadOptions read;
   bool compare_model = true;
+  double tolerance = 0.10;
   bool area = false;
 };
 
@@ -79,7 +81,10 @@ int run(Args& args) {
   while (first_difference < std::min(expected.size(), cosim.level_events.size()) &&
          expected[first_difference] == cosim.level_events[first_difference])
     ++first_difference;
-  const bool identical = expected == cosim.level_events;
+  CosimVerdict verdict;
+  verdict.events_identical = expected == cosim.level_events;
+  verdict.tolerance = args.tolerance;
+  const bool identical = verdict.events_identical;
 
   fmt::print("threefold cosim: design channels, {} input events, RTL {} at II {}, {:.1f} MHz\n",
              cli::with_commas(recording.events.size()), cosim.rtl_model,
@@ -103,11 +108,12 @@ int run(Args& args) {
     const RunOutcome modelled = run_design(spec, recording.events);
     for (const auto& k : modelled.timing->kernels) {
       if (k.name != "combinedPixelProducer") continue;
-      const double ratio = double(rtl_cycles) / double(k.busy_cycles);
+      verdict.rtl_over_model_cycles = double(rtl_cycles) / double(k.busy_cycles);
       fmt::print(
           "  cycle model        combinedPixelProducer busy {} cycles: RTL / model = {:.3f} "
-          "({}within 10%)\n",
-          k.busy_cycles, ratio, std::abs(ratio - 1) <= 0.10 ? "" : "NOT ");
+          "({}within {:.0f}%)\n",
+          k.busy_cycles, *verdict.rtl_over_model_cycles,
+          verdict.cycles_within_tolerance() ? "" : "NOT ", verdict.tolerance * 100);
     }
   }
   fmt::print(
@@ -123,7 +129,7 @@ int run(Args& args) {
     fmt::print("wrote {} and {} (open with: gtkwave -a {} {})\n", args.options.waves.string(),
                save.string(), save.string(), args.options.waves.string());
   }
-  return identical ? 0 : 3;
+  return int(verdict.status());
 }
 
 }  // namespace
@@ -136,7 +142,8 @@ int main(int argc, char** argv) {
       "(rtl/level_producer.sv, verilated into SystemC) fed by the cycle model of\n"
       "combinedAggregator through the ca2p channel; compares the level events with the golden\n"
       "build bit for bit and the RTL's cycles with the cycle model's prediction.\n"
-      "Exit status: 0 identical, 1 error, 2 bad command line, 3 the outputs differ.\n"
+      "Exit status: 0 identical (and the RTL's cycles within --tolerance of the model's), 1 error,\n"
+      "2 bad command line, 3 the outputs differ, 4 the cycles differ beyond --tolerance.\n"
       "Examples:\n"
       "  threefold-cosim build/scene/left.dat build/scene/right.dat\n"
       "  threefold-cosim --area\n"
@@ -159,6 +166,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 15));
   app.add_option("--waves", args.options.waves, "Write an FST of the RTL's signals");
   app.add_flag("!--no-model", args.compare_model, "Skip the cycle model's run of the kernel");
+  app.add_option("--tolerance", args.tolerance,
+                 "Largest relative difference of the RTL's cycles from the model's (exit 4 "
+                 "beyond it)")
+      ->default_val(0.10)
+      ->check(CLI::Range(0.0, 10.0));
   cli::add_stereo_options(app, args.options.config.params);
   cli::add_read_options(app, args.read);
   try {

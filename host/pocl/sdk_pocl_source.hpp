@@ -1,0 +1,33 @@
+#pragma once
+// The program PoCL builds for a user's kernel file: no rewriting of the user's text, only
+//
+//   #include "<threefold>/host/pocl/sdk_pocl_prelude.h"   the SDK dialect as rings
+//   #include "<the user's file>"                           unmodified
+//   <epilogue generated from the front end's SdkProgram>
+//
+// The epilogue defines __tf_channel_index (a channel element's address to its ring: the
+// channels' elements in declaration order, ring 0 first), the __tf_setup kernel that hands the
+// run's shared rings to the program, and per autorun kernel a wrapper kernel that calls it
+// again each time it returns until the host stops the run. The build options are the user's
+// -D and -I (the kernel's folder first, as the front end and aoc take them) and -cl-std=CL2.0
+// (program-scope variables, atomics with memory orders).
+#include <string>
+
+#include "frontend/sdk_frontend.hpp"
+
+namespace threefold {
+
+struct PoclProgramSource {
+  std::string text;
+  std::string options;
+};
+
+// Throws std::invalid_argument for what OpenCL build options cannot carry (a path or a define
+// with white space or a quote).
+PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
+                                           const model::SdkProgram& program);
+
+inline constexpr const char* pocl_setup_kernel = "__tf_setup";
+std::string pocl_autorun_wrapper(const std::string& kernel);  // "__tf_autorun_<kernel>"
+
+}  // namespace threefold

@@ -1,0 +1,77 @@
+// The clock estimate (fmax.hpp), from the cost model's delay per operation, routing delay per
+// doubling of fanout and register setup (model/data/*_costs.json) and the board's kernel clock
+// limit (model/data/device_*.json).
+#include "estimator/fmax.hpp"
+
+#include <fmt/format.h>
+#include <llvm/IR/Function.h>
+#include <llvm/IR/Instruction.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <string>
+
+#include "estimator/ir_facts.hpp"
+#include "estimator/ir_queries.hpp"
+#include "frontend/debug_location.hpp"
+
+namespace threefold::model::detail {
+
+namespace {
+
+constexpr const char* clock_limit_reason = "the board's kernel clock limit";
+
+struct Stage {
+  double ns = 0;
+  std::string what;  // the operation, where, its width and fanout
+};
+
+// An operation's delay plus the routing its fanout needs, within one stage; the first slowest.
+Stage slowest_stage(const llvm::Function& f, const Analysis& a) {
+  Stage worst;
+  for (const llvm::BasicBlock& block : f) {
+    for (const llvm::Instruction& inst : block) {
+      const std::string cls = op_class(inst);
+      if (cls.empty()) continue;
+      const size_t fanout = std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
+      const double stage_ns = a.costs.op(cls).delay_ns +
+                              a.costs.routing_ns_per_fanout_doubling * std::log2(double(fanout)) +
+                              a.costs.register_setup_ns;
+      if (stage_ns > worst.ns) {
+        worst.ns = stage_ns;
+        worst.what =
+            fmt::format("{} at {} ({} bits, fanout {})", cls, location_of(inst.getDebugLoc()),
+                        operation_bits(inst, a.layout), fanout);
+      }
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+void estimate_kernel_fmax(const llvm::Function& f, const Analysis& a, KernelEstimate& k) {
+  const Stage worst = slowest_stage(f, a);
+  const double limit = a.device.kernel_clock_limit_mhz;
+  const double stage_fmax = worst.ns > 0 ? 1000.0 / worst.ns : limit;
+  if (stage_fmax < limit) {
+    k.fmax_mhz = stage_fmax;
+    k.fmax_reason = "slowest stage: " + worst.what;
+  } else {
+    k.fmax_mhz = limit;
+    k.fmax_reason = clock_limit_reason;
+  }
+}
+
+void estimate_design_fmax(const Device& device, DesignEstimate& d) {
+  d.fmax_mhz = device.kernel_clock_limit_mhz;
+  d.fmax_reason = clock_limit_reason;
+  for (const auto& k : d.kernels)
+    if (k.fmax_mhz < d.fmax_mhz) {
+      d.fmax_mhz = k.fmax_mhz;
+      d.fmax_reason = k.name + ": " + k.fmax_reason;
+    }
+}
+
+}  // namespace threefold::model::detail

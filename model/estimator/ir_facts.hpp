@@ -1,0 +1,46 @@
+#pragma once
+// What the estimator reads off one instruction or value of kernel IR: widths in bits, the memory
+// a load or store touches, and the names reports give memories and kernel arguments. No figure of
+// the cost model is here. Internal to the estimator.
+#include <optional>
+#include <string>
+
+namespace llvm {
+class DataLayout;
+class Function;
+class Instruction;
+class Type;
+class Value;
+}  // namespace llvm
+
+namespace threefold::model::detail {
+
+// Bits of a value of `type`; 0 for void and labels, 32 for a pointer (an address into a memory of
+// at most 2^32 words).
+int bits_of(llvm::Type* type, const llvm::DataLayout& layout);
+
+// A channel read or write, by its cost-table class (op_class in ir_queries.hpp).
+bool is_channel_class(const std::string& cls);
+
+// The width an operation works on: its operands' for a compare, the stored or sent value's for a
+// store or channel write, the received value's for a (non-blocking) channel read, else its result.
+int operation_bits(const llvm::Instruction& inst, const llvm::DataLayout& layout);
+
+// What a load or store touches: an on-chip memory (a program-scope array: the kernel's
+// persistent memories), or global memory through a kernel argument.
+struct MemoryAccess {
+  const llvm::Value* object = nullptr;
+  bool local = false;
+  bool store = false;
+};
+
+// nullopt for what is not a load or a store.
+std::optional<MemoryAccess> memory_access(const llvm::Instruction& inst);
+
+// The pointer operand of a load or a store.
+const llvm::Value* pointer_of(const llvm::Instruction& inst);
+
+// A memory's or channel's name: its IR name, the kernel argument's source name, or a placeholder.
+std::string object_name(const llvm::Value* object, const llvm::Function& kernel);
+
+}  // namespace threefold::model::detail

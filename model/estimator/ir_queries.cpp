@@ -1,0 +1,146 @@
+// The cost-table class of an instruction (ir_queries.hpp): which entry of the cost model
+// (model/data/*_costs.json) prices it, from its opcode, operands and uses.
+#include "estimator/ir_queries.hpp"
+
+#include <llvm/IR/Constants.h>
+#include <llvm/IR/Instructions.h>
+
+#include <set>
+#include <vector>
+
+#include "estimator/ir_facts.hpp"
+#include "frontend/channel_lowering.hpp"
+
+namespace threefold::model {
+
+namespace {
+
+const llvm::Function* called(const llvm::Instruction& inst) {
+  if (auto* call = llvm::dyn_cast<llvm::CallInst>(&inst)) return call->getCalledFunction();
+  return nullptr;
+}
+
+bool is_address_op(const llvm::User* u) {
+  auto* i = llvm::dyn_cast<llvm::Instruction>(u);
+  if (!i) return false;
+  switch (i->getOpcode()) {
+    case llvm::Instruction::Add:
+    case llvm::Instruction::Sub:
+    case llvm::Instruction::Or:
+    case llvm::Instruction::Shl:
+    case llvm::Instruction::Mul:
+    case llvm::Instruction::SExt:
+    case llvm::Instruction::ZExt:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Integer arithmetic whose every use ends in an address (through extensions, adds, ors, shifts
+// and multiplies by constants into GEPs). An HLS compiler folds it into the memory ports; its
+// cost is counted once per distinct address form (resources.cpp), not per instruction.
+bool is_address_only(const llvm::Instruction& inst) {
+  if (!is_address_op(&inst)) return false;
+  std::vector<const llvm::Value*> pending{&inst};
+  std::set<const llvm::Value*> seen;
+  while (!pending.empty()) {
+    const llvm::Value* v = pending.back();
+    pending.pop_back();
+    if (!seen.insert(v).second) continue;
+    if (v->use_empty()) return false;
+    for (const llvm::User* user : v->users()) {
+      if (llvm::isa<llvm::GetElementPtrInst>(user)) continue;
+      if (!is_address_op(user)) return false;
+      pending.push_back(user);
+    }
+  }
+  return true;
+}
+
+// Loads, stores and channel operations; nullopt for anything else.
+std::optional<std::string> access_class(const llvm::Instruction& inst) {
+  if (auto access = detail::memory_access(inst))
+    return std::string(access->local ? "local_" : "global_") + (access->store ? "store" : "load");
+  const llvm::Function* f = called(inst);
+  if (!f) return std::nullopt;
+  if (f->getName() == channel_read_fn) return "channel_read";
+  if (f->getName() == channel_write_fn) return "channel_write";
+  if (const auto op = channel_op_of(llvm::cast<llvm::CallInst>(inst)))
+    return *op == ChannelOp::read || *op == ChannelOp::read_nb ? "channel_read" : "channel_write";
+  return "";
+}
+
+std::string arithmetic_class(const llvm::Instruction& inst) {
+  switch (inst.getOpcode()) {
+    case llvm::Instruction::Add:
+    case llvm::Instruction::Sub:
+      return "add";
+    case llvm::Instruction::ICmp:
+      return "compare";
+    case llvm::Instruction::FCmp:
+      return "compare";
+    case llvm::Instruction::And:
+    case llvm::Instruction::Or:
+    case llvm::Instruction::Xor:
+      return "logic";
+    case llvm::Instruction::Select:
+      return "select";
+    case llvm::Instruction::Shl:
+    case llvm::Instruction::LShr:
+    case llvm::Instruction::AShr:
+      return llvm::isa<llvm::Constant>(inst.getOperand(1)) ? "shift_constant" : "shift_variable";
+    case llvm::Instruction::Mul:
+      // By a constant: shifts and adds (a power of two is wiring).
+      if (auto* c = llvm::dyn_cast<llvm::ConstantInt>(inst.getOperand(1)))
+        return c->getValue().isPowerOf2() ? "shift_constant" : "add";
+      return "multiply";
+    case llvm::Instruction::SDiv:
+    case llvm::Instruction::UDiv:
+    case llvm::Instruction::SRem:
+    case llvm::Instruction::URem:
+      return "divide";
+    case llvm::Instruction::FAdd:
+    case llvm::Instruction::FSub:
+      return "fadd";
+    case llvm::Instruction::FMul:
+      return "fmul";
+    case llvm::Instruction::FDiv:
+      return "fdiv";
+    case llvm::Instruction::PHI:
+      return "phi";
+    case llvm::Instruction::GetElementPtr:
+      return "cast";
+    case llvm::Instruction::Trunc:
+    case llvm::Instruction::ZExt:
+    case llvm::Instruction::SExt:
+    case llvm::Instruction::BitCast:
+    case llvm::Instruction::AddrSpaceCast:
+    case llvm::Instruction::PtrToInt:
+    case llvm::Instruction::IntToPtr:
+    case llvm::Instruction::ExtractElement:
+    case llvm::Instruction::InsertElement:
+    case llvm::Instruction::ShuffleVector:
+    case llvm::Instruction::ExtractValue:
+    case llvm::Instruction::InsertValue:
+    case llvm::Instruction::Freeze:
+      return "cast";
+    case llvm::Instruction::SIToFP:
+    case llvm::Instruction::UIToFP:
+    case llvm::Instruction::FPToSI:
+    case llvm::Instruction::FPToUI:
+      return "fadd";
+    default:
+      return "";
+  }
+}
+
+}  // namespace
+
+std::string op_class(const llvm::Instruction& inst) {
+  if (auto cls = access_class(inst)) return *cls;
+  if (is_address_only(inst)) return "cast";
+  return arithmetic_class(inst);
+}
+
+}  // namespace threefold::model

@@ -1,0 +1,25 @@
+#pragma once
+// Local memories: every program-scope array a kernel loads or stores, with its words and width,
+// its banking, its read and write ports per bank, its replicates (single or double pumped) and
+// their cost in M20K blocks, bits and port logic. Internal to the estimator.
+#include <cstdint>
+#include <vector>
+
+#include "estimator/analysis.hpp"
+#include "estimator/estimate.hpp"
+
+namespace llvm {
+class Function;
+class LoopInfo;
+}  // namespace llvm
+
+namespace threefold::model::detail {
+
+// Fewest M20K blocks for depth x width over the device's shapes (also a channel's FIFO).
+double m20k_blocks_for(uint64_t depth, int width, const Device& device);
+
+// One estimate per on-chip memory `f` touches (ordered by the address of its IR global).
+std::vector<MemoryEstimate> estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
+                                              const Analysis& a);
+
+}  // namespace threefold::model::detail

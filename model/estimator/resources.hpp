@@ -1,0 +1,29 @@
+#pragma once
+// A kernel's resources by source, in Quartus's units (ALMs, registers, M20K blocks and bits,
+// DSPs): its operators, priced per operation by the cost model, plus its address arithmetic;
+// the pipeline registers its schedule needs; its local memories and their ports; its load/store
+// units; its channel endpoints; and its control and arguments. Internal to the estimator.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "estimator/analysis.hpp"
+#include "estimator/estimate.hpp"
+#include "estimator/schedule.hpp"
+
+namespace llvm {
+class Function;
+class LoopInfo;
+}  // namespace llvm
+
+namespace threefold::model::detail {
+
+// KernelEstimate::by_source: "operators", "pipeline registers", "local memories",
+// "load/store units", "channel endpoints", "kernel control".
+std::map<std::string, Resources> resources_by_source(const llvm::Function& f,
+                                                     const llvm::LoopInfo& loops,
+                                                     const KernelSchedule& schedule,
+                                                     const std::vector<MemoryEstimate>& memories,
+                                                     const Analysis& a);
+
+}  // namespace threefold::model::detail

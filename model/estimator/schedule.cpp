@@ -1,0 +1,287 @@
+// Loop schedules and IIs (schedule.hpp), from the kernel's IR after the HLS transformations, the
+// latencies of the cost model (model/data/*_costs.json) and the loop pragmas the front end
+// attached as loop metadata (frontend/sdk_hls.hpp).
+#include "estimator/schedule.hpp"
+
+#include <fmt/format.h>
+#include <llvm/Analysis/LoopInfo.h>
+#include <llvm/Analysis/ScalarEvolution.h>
+#include <llvm/Analysis/ScalarEvolutionExpressions.h>
+#include <llvm/IR/Constants.h>
+#include <llvm/IR/Dominators.h>
+#include <llvm/IR/Instructions.h>
+
+#include <algorithm>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "estimator/ir_facts.hpp"
+#include "estimator/ir_queries.hpp"
+#include "frontend/debug_location.hpp"
+#include "frontend/sdk_hls.hpp"
+
+namespace threefold::model::detail {
+
+int latency_of(const llvm::Instruction& inst, const Analysis& a) {
+  const std::string cls = op_class(inst);
+  return cls.empty() ? 0 : a.costs.op(cls).latency_cycles;
+}
+
+namespace {
+
+// ---- one loop level, scheduled ASAP ----------------------------------------------------------
+
+std::vector<const llvm::BasicBlock*> own_blocks(const llvm::Loop* loop, const llvm::LoopInfo& loops,
+                                                const llvm::Function& f) {
+  std::vector<const llvm::BasicBlock*> blocks;
+  for (const llvm::BasicBlock& block : f)
+    if (loops.getLoopFor(&block) == loop) blocks.push_back(&block);
+  return blocks;
+}
+
+LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks,
+                             const Analysis& a) {
+  LevelSchedule s;
+  std::set<const llvm::Instruction*> own;
+  for (const auto* block : blocks)
+    for (const auto& inst : *block) own.insert(&inst);
+  for (const auto* block : blocks) {
+    for (const auto& inst : *block) {
+      int start = 0;
+      if (!llvm::isa<llvm::PHINode>(inst)) {
+        for (const llvm::Use& use : inst.operands()) {
+          auto* def = llvm::dyn_cast<llvm::Instruction>(use.get());
+          if (def && own.count(def) && s.finish.count(def)) start = std::max(start, s.finish[def]);
+        }
+      }
+      s.order.push_back(&inst);
+      s.start[&inst] = start;
+      s.finish[&inst] = start + latency_of(inst, a);
+      s.latency = std::max(s.latency, s.finish[&inst]);
+    }
+  }
+  return s;
+}
+
+// ---- the II and its reason -------------------------------------------------------------------
+
+struct IiLimit {
+  int ii = 1;
+  std::string reason = "no loop-carried dependence longer than a cycle";
+};
+
+// The longest latency of a path from `phi` around to the value it receives from the latch: the
+// loop-carried register dependence the II must cover.
+int recurrence_latency(const llvm::PHINode& phi, const llvm::Loop& loop, const LevelSchedule& s,
+                       const Analysis& a) {
+  llvm::BasicBlock* latch = loop.getLoopLatch();
+  if (!latch) return 0;
+  auto* next = llvm::dyn_cast<llvm::Instruction>(phi.getIncomingValueForBlock(latch));
+  if (!next || !s.start.count(next)) return 0;
+  std::map<const llvm::Instruction*, int> distance{{&phi, 0}};
+  for (const llvm::Instruction* inst : s.order) {
+    if (inst == &phi || llvm::isa<llvm::PHINode>(inst)) continue;
+    int best = -1;
+    for (const llvm::Use& use : inst->operands())
+      if (auto* def = llvm::dyn_cast<llvm::Instruction>(use.get()); def && distance.count(def))
+        best = std::max(best, distance[def]);
+    if (best >= 0) distance[inst] = best + latency_of(*inst, a);
+  }
+  return distance.count(next) ? distance[next] : 0;
+}
+
+void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const Analysis& a,
+                        IiLimit& limit) {
+  for (const llvm::PHINode& phi : loop.getHeader()->phis()) {
+    const int rec = recurrence_latency(phi, loop, s, a);
+    if (rec > limit.ii) {
+      limit.ii = rec;
+      limit.reason =
+          fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
+                      bits_of(phi.getType(), a.layout), rec);
+    }
+  }
+}
+
+// Address of an access as an affine recurrence of `loop`: its step, or nullptr.
+const llvm::SCEV* affine_step(llvm::ScalarEvolution& se, const llvm::Value* pointer,
+                              const llvm::Loop* loop) {
+  auto* rec = llvm::dyn_cast<llvm::SCEVAddRecExpr>(se.getSCEV(const_cast<llvm::Value*>(pointer)));
+  if (!rec || rec->getLoop() != loop || !rec->isAffine()) return nullptr;
+  return rec->getStepRecurrence(se);
+}
+
+// A load and a store of one memory whose addresses are not the same affine walk may touch one
+// word in consecutive iterations.
+bool may_carry_through_memory(const std::vector<const llvm::Instruction*>& accesses,
+                              const llvm::Loop& loop, llvm::ScalarEvolution& se) {
+  const llvm::SCEV* first_step = nullptr;
+  bool independent = true, has_load = false, has_store = false;
+  for (const llvm::Instruction* inst : accesses) {
+    has_load |= llvm::isa<llvm::LoadInst>(inst);
+    has_store |= llvm::isa<llvm::StoreInst>(inst);
+    const llvm::SCEV* step = affine_step(se, pointer_of(*inst), &loop);
+    if (!step || (first_step && step != first_step)) independent = false;
+    if (step && !first_step) first_step = step;
+  }
+  return has_load && has_store && !independent;
+}
+
+// Every load -> store pair of one memory: the store must finish before the next iteration's load.
+void limit_by_memory_pairs(const llvm::Value* object,
+                           const std::vector<const llvm::Instruction*>& accesses,
+                           const LevelSchedule& s, const llvm::Function& f, IiLimit& limit) {
+  for (const llvm::Instruction* load : accesses) {
+    if (!llvm::isa<llvm::LoadInst>(load)) continue;
+    for (const llvm::Instruction* store : accesses) {
+      if (!llvm::isa<llvm::StoreInst>(store)) continue;
+      const int rec = std::max(0, s.finish.at(store) - s.start.at(load));
+      if (rec > limit.ii) {
+        limit.ii = rec;
+        limit.reason = fmt::format(
+            "loop-carried dependence through memory {} (load {} -> store {}, {} cycles)",
+            object_name(object, f), location_of(load->getDebugLoc()),
+            location_of(store->getDebugLoc()), rec);
+      }
+    }
+  }
+}
+
+void limit_by_memory(const llvm::Loop& loop, const LevelSchedule& s, llvm::ScalarEvolution& se,
+                     const llvm::Function& f, IiLimit& limit) {
+  std::map<const llvm::Value*, std::vector<const llvm::Instruction*>> accesses;
+  for (const llvm::Instruction* inst : s.order)
+    if (auto access = memory_access(*inst)) accesses[access->object].push_back(inst);
+  for (const auto& [object, list] : accesses)
+    if (may_carry_through_memory(list, loop, se)) limit_by_memory_pairs(object, list, s, f, limit);
+}
+
+// A loop property the front end attached (sdk_hls.hpp), with its value.
+std::optional<int64_t> loop_property(const llvm::Loop& loop, const char* name) {
+  const llvm::MDNode* id = loop.getLoopID();
+  if (!id) return std::nullopt;
+  for (unsigned i = 1; i < id->getNumOperands(); ++i) {
+    const auto* node = llvm::dyn_cast<llvm::MDNode>(id->getOperand(i).get());
+    if (!node || node->getNumOperands() == 0) continue;
+    const auto* text = llvm::dyn_cast<llvm::MDString>(node->getOperand(0).get());
+    if (!text || text->getString() != name) continue;
+    if (node->getNumOperands() < 2) return 0;
+    return llvm::mdconst::extract<llvm::ConstantInt>(node->getOperand(1))->getSExtValue();
+  }
+  return std::nullopt;
+}
+
+void limit_by_pragma(const llvm::Loop& loop, IiLimit& limit) {
+  if (const auto asked = loop_property(loop, loop_ii_metadata); asked && *asked > limit.ii) {
+    limit.ii = int(*asked);
+    limit.reason = fmt::format("#pragma ii {}", limit.ii);
+  }
+}
+
+bool has_channel_operation(const LevelSchedule& s) {
+  return std::any_of(s.order.begin(), s.order.end(), [](const llvm::Instruction* inst) {
+    return is_channel_class(op_class(*inst));
+  });
+}
+
+IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
+                            llvm::ScalarEvolution& se, const llvm::Function& f, const Analysis& a) {
+  IiLimit limit;
+  limit_by_registers(loop, s, a, limit);
+  limit_by_memory(loop, s, se, f, limit);
+  limit_by_pragma(loop, limit);
+  if (has_channel_operation(s) && limit.ii == 1)
+    limit.reason += "; channel operations may stall it";
+  if (!loop.getSubLoops().empty())
+    limit.reason += "; inner loops run serially inside each iteration";
+  return limit;
+}
+
+// ---- loops and the kernel --------------------------------------------------------------------
+
+LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm::Function& f,
+                           const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
+                           const Analysis& a) {
+  LoopEstimate e;
+  e.kernel = f.getName().str();
+  e.depth = int(loop.getLoopDepth());
+  e.location = location_of(loop.getStartLoc());
+  if (const unsigned trip = se.getSmallConstantTripCount(&loop); trip > 0) e.trip_count = trip;
+  e.latency_cycles = std::max(1, s.latency);
+  if (const llvm::Loop* parent = loop.getParentLoop(); parent && parent->getLoopLatch())
+    e.conditional = !dominators.dominates(loop.getHeader(), parent->getLoopLatch());
+  IiLimit limit = initiation_interval(loop, s, se, f, a);
+  e.ii = limit.ii;
+  e.ii_reason = std::move(limit.reason);
+  return e;
+}
+
+// Cycles per invocation, innermost first: trip * (II + unconditional subloops) + latency.
+void add_cycles_per_invocation(KernelEstimate& k) {
+  for (size_t i = k.loops.size(); i-- > 0;) {
+    LoopEstimate& e = k.loops[i];
+    double per_iteration = e.ii;
+    bool known = true;
+    for (size_t sub : e.subloops) {
+      if (k.loops[sub].conditional) continue;
+      if (!k.loops[sub].cycles_per_invocation)
+        known = false;
+      else
+        per_iteration += *k.loops[sub].cycles_per_invocation;
+    }
+    if (known && e.trip_count)
+      e.cycles_per_invocation = double(*e.trip_count) * per_iteration + e.latency_cycles;
+  }
+}
+
+// A subloop of the event loop: its cycles when it runs on every iteration, else a note; and a note
+// for each of its own subloops that runs only on some of its iterations.
+void add_to_event(const KernelEstimate& k, const LoopEstimate& s, double& cycles,
+                  std::vector<std::string>& extra) {
+  if (s.cycles_per_invocation && !s.conditional)
+    cycles += *s.cycles_per_invocation;
+  else if (s.cycles_per_invocation)
+    extra.push_back(fmt::format("+{:.0f} when {} runs", *s.cycles_per_invocation, s.location));
+  for (size_t inner : s.subloops)
+    if (k.loops[inner].conditional && k.loops[inner].cycles_per_invocation)
+      extra.push_back(fmt::format("+{:.0f} per iteration of {} that runs {}",
+                                  *k.loops[inner].cycles_per_invocation, s.location,
+                                  k.loops[inner].location));
+}
+
+}  // namespace
+
+KernelSchedule schedule_kernel(llvm::Function& f, const llvm::LoopInfo& loops,
+                               const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
+                               const Analysis& a, KernelEstimate& k) {
+  KernelSchedule schedule;
+  schedule.straight_line = schedule_level(own_blocks(nullptr, loops, f), a);
+  k.straight_line_latency_cycles = std::max(1, schedule.straight_line.latency);
+  std::map<const llvm::Loop*, size_t> index_of;
+  for (const llvm::Loop* loop : loops.getLoopsInPreorder()) {
+    LevelSchedule s = schedule_level(own_blocks(loop, loops, f), a);
+    index_of[loop] = k.loops.size();
+    if (const llvm::Loop* parent = loop->getParentLoop())
+      k.loops[index_of[parent]].subloops.push_back(k.loops.size());
+    k.loops.push_back(estimate_loop(*loop, s, f, dominators, se, a));
+    schedule.loops.push_back(std::move(s));
+  }
+  add_cycles_per_invocation(k);
+  return schedule;
+}
+
+void find_critical_loop(KernelEstimate& k) {
+  for (size_t i = 0; i < k.loops.size(); ++i) {
+    if (k.loops[i].depth != 1 || k.loops[i].trip_count) continue;
+    k.critical_loop = i;
+    double cycles = k.loops[i].ii;
+    std::vector<std::string> extra;
+    for (size_t sub : k.loops[i].subloops) add_to_event(k, k.loops[sub], cycles, extra);
+    k.cycles_per_event = cycles;
+    k.cycles_per_event_note = extra.empty() ? "" : fmt::format("{}", fmt::join(extra, "; "));
+    break;
+  }
+}
+
+}  // namespace threefold::model::detail

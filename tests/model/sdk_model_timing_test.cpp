@@ -1,0 +1,79 @@
+// The cycle model's timing of users' kernels, where the arithmetic predicts it exactly
+// (README, "Users' kernels on every build"): a `#pragma ii 2` loop takes 2 cycles per iteration;
+// an NDRange kernel's work-items enter its pipeline one per cycle and its latency is paid once
+// per barrier per work-group and once at the end.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "cycle/timing_table.hpp"
+#include "file/testbench_file.hpp"
+#include "frontend/sdk_frontend.hpp"
+#include "model_cycle/sdk_model_backend.hpp"
+#include "native/sdk_native_build.hpp"
+#include "runner/testbench_run.hpp"
+#include "support/test_files.hpp"
+
+namespace threefold {
+namespace {
+
+uint64_t model_cycles(const std::string& yaml) {
+  const auto file = test::write_file("tb.yaml", yaml);
+  testbench::Testbench tb = testbench::read_testbench(file);
+  const model::SdkModule parsed =
+      model::compile_sdk_source({tb.kernel_files.front(), tb.defines, tb.include_dirs});
+  testbench::check_against_program(tb, parsed.program);
+  auto backend = make_sdk_model_backend({tb.kernel_files.front(), tb.defines, tb.include_dirs}, {});
+  return testbench::run_testbench(tb, parsed.program, *backend, "model").result.cycles;
+}
+
+std::string kernel(const std::string& name) {
+  return (test::source_dir() / "tests" / "kernels" / "sdk" / name).string();
+}
+
+std::string ii_two(int n) {
+  return fmt::format(R"(kernel: {}
+buffers:
+  input: {{type: int, count: {}, fill: ramp}}
+  out:   {{type: int, count: {}}}
+launches:
+  - {{kernel: scale, args: {{in: input, out: out, n: {}}}}}
+)",
+                     kernel("ii_two.cl"), n, n, n);
+}
+
+std::string local_barrier(int global, int local) {
+  return fmt::format(R"(kernel: {}
+buffers:
+  input: {{type: int, count: {}, fill: ramp}}
+  out:   {{type: int, count: {}}}
+launches:
+  - {{kernel: reverse_groups, args: {{in: input, out: out}}, global: [{}], local: [{}]}}
+)",
+                     kernel("local_barrier.cl"), global, global, global, local);
+}
+
+TEST(SdkModelTiming, IiTwoLoopTakesTwoCyclesPerIteration) {
+  const uint64_t at_100 = model_cycles(ii_two(100));
+  const uint64_t at_200 = model_cycles(ii_two(200));
+  const uint64_t at_300 = model_cycles(ii_two(300));
+  EXPECT_EQ(at_200 - at_100, 200u);
+  EXPECT_EQ(at_300 - at_200, 200u);
+}
+
+TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
+  const auto native = model::build_sdk_native({kernel("local_barrier.cl"), {}, {}},
+                                              model::SdkBuild::timed);
+  const int latency =
+      model::read_timing_table(*native.object).kernel("reverse_groups").straight_line_latency_cycles;
+  ASSERT_GT(latency, 0);
+  // global work-items + (work-groups + 1) pipeline drains: one per group at its barrier, one at
+  // the end of the range.
+  for (const auto& [global, local] : {std::pair{64, 64}, {128, 64}, {256, 64}, {128, 16}})
+    EXPECT_EQ(model_cycles(local_barrier(global, local)),
+              uint64_t(global + (global / local + 1) * latency))
+        << global << "/" << local;
+}
+
+}  // namespace
+}  // namespace threefold
