@@ -100,12 +100,13 @@ target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs t
                       PRIVATE threefold_warnings)
 
 # Users' kernel files behind the launch seam (backends/kernel_backend.hpp): golden and ir on the
-# thread runtime, the cycle model.
+# thread runtime, the cycle model, PoCL.
 add_library(threefold_sdk_backends STATIC backends/kernel_arguments.cpp golden/sdk_golden_backend.cpp
-            model_cycle/sdk_model_backend.cpp)
+            model_cycle/sdk_model_backend.cpp pocl/sdk_pocl_analysis.cpp pocl/sdk_pocl_backend.cpp
+            pocl/sdk_pocl_rings.cpp pocl/sdk_pocl_source.cpp)
 target_include_directories(threefold_sdk_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_sdk_backends PUBLIC threefold_model threefold_runtime threefold_cycle
-                      PRIVATE threefold_warnings)
+                      threefold_pocl PRIVATE threefold_warnings)
 
 # The options and helpers every command-line program shares (threefold, threefold-cosim).
 add_library(threefold_cli STATIC cli/cli_support.cpp cli/kernel_file_options.cpp cli/stereo_options.cpp)

@@ -62,7 +62,7 @@ target_link_libraries(threefold_cycle PUBLIC threefold_model PkgConfig::SYSTEMC 
 # threads on unbounded FIFOs, with deadlock detection. A program that dlopen()s kernel modules
 # must export the symbol (ENABLE_EXPORTS on the executable) for them to bind to it.
 find_package(Threads REQUIRED)
-add_library(threefold_runtime STATIC runtime/thread_runtime.cpp runtime/work_item_executor.cpp)
+add_library(threefold_runtime STATIC runtime/bounds_check.cpp runtime/thread_runtime.cpp runtime/work_item_executor.cpp)
 target_include_directories(threefold_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_runtime PUBLIC fmt::fmt Threads::Threads PRIVATE threefold_warnings)
 # ---- end: threefold_runtime -----------------------------------------------------------------

@@ -27,8 +27,8 @@ model_out=$("$build_dir/threefold" run --design channels --target model "$scene/
 golden_ms=$(wall_ms "$golden_out")
 model_ms=$(wall_ms "$model_out")
 ratio=$(awk -v m="$model_ms" -v g="$golden_ms" 'BEGIN { printf "%.2f", m / g }')
-echo "golden ${golden_ms} ms, model ${model_ms} ms: the model takes ${ratio}x golden's time (target <= 3x)"
-awk -v r="$ratio" 'BEGIN { exit !(r <= 3) }' || { echo "bench: the model is more than 3x slower than golden"; exit 1; }
+echo "golden ${golden_ms} ms, model ${model_ms} ms: the model takes ${ratio}x golden's time (target <= 1.5x)"
+awk -v r="$ratio" 'BEGIN { exit !(r <= 1.5) }' || { echo "bench: the model is more than 1.5x slower than golden"; exit 1; }
 echo
 echo "== RTL co-simulation speed, channels design, bundled scene (threefold-cosim, no model run)"
 "$build_dir/threefold-cosim" --no-model "$scene/left.dat" "$scene/right.dat" | grep -E "level events|speed"

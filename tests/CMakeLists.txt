@@ -212,6 +212,27 @@ endforeach()
 testbench_golden(autorun_deadlock 4)
 testbench_golden(syntax_error 1)
 testbench_golden(argument_mismatch 1)
+# ---- begin: users' kernels on pocl (host/pocl/sdk_pocl_backend.hpp) ---------------------------
+# testbench_pocl_golden(NAME STATUS ARGS...): `threefold verify --testbench NAME.yaml ARGS...`
+# exits STATUS and prints tests/golden/testbench_pocl_NAME.txt (no timings, no device name).
+function(testbench_pocl_golden name status)
+  add_test(NAME testbench/pocl_${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR}
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_pocl_${name}.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold> verify --testbench tests/testbenches/${name}.yaml
+                      ${ARGN})
+  set_tests_properties(testbench/pocl_${name} PROPERTIES LABELS pocl TIMEOUT 120
+                       FIXTURES_REQUIRED opencl)
+endfunction()
+foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
+             host_pipe_loopback ii_two vector_channels)
+  testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
+endforeach()
+# pocl alone (golden stops first): its own deadlock report, and a kernel that never ends.
+testbench_pocl_golden(autorun_deadlock 4 --targets pocl --timeout 30)
+testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)
+# ---- end: users' kernels on pocl --------------------------------------------------------------
 # DESIGN 8: no folder includes from a layer above it.
 add_test(NAME layers/no_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_layers.cmake)
@@ -236,3 +257,33 @@ set_tests_properties(testbench/sdk_depths_autorun_stage PROPERTIES LABELS model 
 threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/sdk_model_timing_test.cpp
   LIBS threefold_testbench_runner)
+# A kernel that loops forever without a channel operation ends at --max-cycles on the model,
+# naming the kernel and its loop, and at --timeout on golden: exit status 5 on both.
+add_test(NAME testbench/sdk_spin_forever_model
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=5 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_spin_forever_model.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/spin_forever.yaml
+                    --target model --max-cycles 20000000)
+add_test(NAME testbench/sdk_spin_forever_golden
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=5 -DDIR=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/spin_forever.yaml
+                    --target golden --timeout 2)
+set_tests_properties(testbench/sdk_spin_forever_model testbench/sdk_spin_forever_golden
+                     PROPERTIES LABELS model TIMEOUT 120)
+# An out-of-bounds write is reported with kernel, buffer, index and line (golden, then the model).
+add_test(NAME testbench/sdk_out_of_bounds_golden
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_out_of_bounds_golden.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/out_of_bounds.yaml
+                    --target golden)
+add_test(NAME testbench/sdk_out_of_bounds_model
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_out_of_bounds_model.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/out_of_bounds.yaml
+                    --target model)
+set_tests_properties(testbench/sdk_out_of_bounds_golden testbench/sdk_out_of_bounds_model
+                     PROPERTIES LABELS model TIMEOUT 120)

@@ -8,6 +8,12 @@
 
 namespace threefold {
 
+std::vector<std::string> design_names(std::initializer_list<const char*> extra) {
+  std::vector<std::string> names(extra.begin(), extra.end());
+  for (Design design : all_designs) names.emplace_back(design_name(design));
+  return names;
+}
+
 std::string_view design_name(Design design) {
   switch (design) {
     case Design::simple:

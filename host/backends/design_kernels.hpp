@@ -3,6 +3,7 @@
 // them (golden C++, PoCL, later the cycle model). Buffers use the layouts of
 // kernels/stereo/stereo_config.h; every output ends with END_MARK.
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,6 +20,9 @@ std::string_view design_name(Design design);
 std::optional<Design> parse_design(std::string_view name);
 inline constexpr Design all_designs[] = {Design::simple, Design::hostpipes, Design::combined,
                                          Design::channels};
+// The seed designs' names in all_designs order, for every list that offers them (CLI choices,
+// test parameters); `extra` names go first ("software", "all").
+std::vector<std::string> design_names(std::initializer_list<const char*> extra = {});
 
 // Events per packet the host sends per invocation. The paper does not say; 2048 keeps a
 // packet's input at 24-32 KiB and its output under W*H*2 + 2048 events.

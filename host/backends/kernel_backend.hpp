@@ -19,6 +19,7 @@ struct KernelArg {
   enum class Kind { buffer, value, local_bytes, host_pipe } kind = Kind::value;
   std::span<std::byte> buffer;      // buffer: the host memory bound to the parameter
   std::string name;                 // buffer or host pipe: its name, for reports
+  uint64_t element_bytes = 1;       // buffer: its element size, for out-of-bounds reports
   std::vector<std::byte> value;     // value: the parameter's bytes (scalar, vector, struct)
   uint64_t local_bytes = 0;         // local_bytes: a __local pointer's size per work-group
 };

@@ -150,7 +150,7 @@ void add_depths_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   args->spec.design = "channels";
   cmd->add_option("--design", args->spec.design, "Design whose channels to size")
-      ->check(CLI::IsMember({"simple", "hostpipes", "combined", "channels"}))
+      ->check(CLI::IsMember(design_names()))
       ->default_str("channels");
   cmd->add_option("--max-depth", args->max_depth, "Largest depth tried, taken as unbounded")
       ->default_val(args->max_depth)

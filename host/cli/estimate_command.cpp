@@ -227,7 +227,7 @@ void run_estimate(const EstimateArgs& args) {
   if (!args.kernel_file.empty()) return run_kernel_file_estimate(args);
   std::vector<std::string> designs;
   if (args.design == "all")
-    designs = {"simple", "hostpipes", "combined", "channels"};
+    designs = design_names();
   else
     designs = {args.design};
   std::vector<DesignEstimate> estimates;
@@ -272,7 +272,7 @@ void add_estimate_command(CLI::App& app) {
       ->allow_extra_args(false)
       ->type_name("DIR");
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
+      ->check(CLI::IsMember(design_names({"all"})))
       ->default_str("all");
   cmd->add_option("--cost-model", args->cost_model, "stratixv, unit, or a JSON file")
       ->default_str("stratixv");

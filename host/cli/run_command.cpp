@@ -115,7 +115,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   args->spec.design = "software";
   cmd->add_option("--design", args->spec.design, "Design to run")
-      ->check(CLI::IsMember({"software", "simple", "hostpipes", "combined", "channels"}))
+      ->check(CLI::IsMember(design_names({"software"})))
       ->default_str("software");
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
       ->check(CLI::IsMember({"golden", "pocl", "model", "ir"}))
@@ -126,6 +126,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--timeout", args->testbench.timeout_s,
                   "Testbench on golden or ir: seconds before a run that has not ended is stopped")
       ->default_str("60");
+  cmd->add_option("--max-cycles", args->testbench.max_cycles,
+                  "Testbench on the model: modelled cycles before a run that has not ended is "
+                  "stopped (exit 5, naming the kernel and its loop); 0 for no limit")
+      ->default_str("1000000000");
   cmd->add_option("--testbench-json", args->testbench.json,
                   "Testbench: write the per-build results as JSON");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");

@@ -13,6 +13,7 @@
 #include "frontend/sdk_frontend.hpp"
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
+#include "pocl/sdk_pocl_backend.hpp"
 #include "runner/testbench_run.hpp"
 #include "runner/verdict.hpp"
 #include "runtime/thread_runtime.hpp"
@@ -35,11 +36,11 @@ std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Tes
   if (target == "golden" || target == "ir")
     return make_sdk_thread_backend(source, target == "ir",
                                    std::chrono::milliseconds(command.timeout_s * 1000));
-  if (target == "model") return make_sdk_model_backend(source, {command.clock_mhz, tb.depths});
-  throw std::invalid_argument(fmt::format(
-      "target {}: a testbench runs on golden, ir or model (pocl: not supported yet for users' "
-      "kernel files)",
-      target));
+  if (target == "model") return make_sdk_model_backend(source, {command.clock_mhz, tb.depths, command.max_cycles});
+  if (target == "pocl")
+    return make_sdk_pocl_backend(source, std::chrono::milliseconds(command.timeout_s * 1000));
+  throw std::invalid_argument(
+      fmt::format("target {}: a testbench runs on golden, pocl, ir or model", target));
 }
 
 }  // namespace
@@ -66,6 +67,9 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
     } catch (const model::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}", target, e.what());
       exit_with(VerifyStatus::deadlock);
+    } catch (const model::RunawayError& e) {
+      fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
+      exit_with(VerifyStatus::timeout);
     } catch (const runtime::TimeoutError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
       std::fflush(stdout);

@@ -86,7 +86,7 @@ void print_paper_comparison(const std::vector<Row>& rows) {
              "/ simple");
   const double model_simple = modelled.count("simple") ? modelled["simple"] : 0;
   const double paper_simple = paper.at("simple").at("display_rate_ev_per_s").get<double>();
-  for (const char* design : {"simple", "hostpipes", "combined", "channels"}) {
+  for (const std::string& design : design_names()) {
     if (!modelled.count(design)) continue;
     const bool in_paper = paper.contains(design);
     const double p = in_paper ? paper.at(design).at("display_rate_ev_per_s").get<double>() : 0;
@@ -251,7 +251,7 @@ void add_verify_command(CLI::App& app) {
       ->expected(0, 2)
       ->check(CLI::ExistingFile);
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember({"all", "simple", "hostpipes", "combined", "channels"}))
+      ->check(CLI::IsMember(design_names({"all"})))
       ->default_str("all");
   // One comma-separated token, so that LEFT RIGHT after it stay positional.
   cmd->add_option_function<std::string>(
@@ -280,6 +280,10 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--timeout", args->testbench.timeout_s,
                   "Testbench on golden or ir: seconds before a run that has not ended is stopped")
       ->default_str("60");
+  cmd->add_option("--max-cycles", args->testbench.max_cycles,
+                  "Testbench on the model: modelled cycles before a run that has not ended is "
+                  "stopped (exit 5, naming the kernel and its loop); 0 for no limit")
+      ->default_str("1000000000");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
   add_model_options(*cmd, args->spec.model);

@@ -8,6 +8,7 @@
 
 #include "backends/kernel_arguments.hpp"
 #include "native/sdk_native_build.hpp"
+#include "runtime/bounds_check.hpp"
 #include "runtime/thread_runtime.hpp"
 
 namespace threefold {
@@ -36,6 +37,12 @@ class SdkThreadBackend final : public KernelBackend {
         ir_(ir),
         timeout_(timeout) {
     native_.bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
+    native_.bind_bounds_check(tf_rt_bounds_check);
+    runtime::clear_buffers();
+    std::vector<runtime::AccessSite> access_sites;
+    for (const model::SdkAccessSite& s : native_.access_sites)
+      access_sites.push_back({s.kernel, s.parameter, s.location, s.store});
+    runtime::set_access_sites(std::move(access_sites));
     for (const model::ChannelInfo& c : native_.program.channels) {
       auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
       for (uint64_t i = 0; i < c.elements(); ++i)
@@ -69,6 +76,9 @@ class SdkThreadBackend final : public KernelBackend {
   }
 
   void launch(const KernelLaunch& launch) override {
+    for (const KernelArg& arg : launch.args)
+      if (arg.kind == KernelArg::Kind::buffer)
+        runtime::register_buffer(arg.buffer.data(), arg.buffer.size(), arg.name, arg.element_bytes);
     const auto entries = native_.entries_of(launch.kernel);
     const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
     if (entries.empty() || !kernel) throw std::invalid_argument("no kernel " + launch.kernel);

@@ -10,6 +10,7 @@
 #include "cycle/timing_table.hpp"
 #include "estimator/channel_graph.hpp"
 #include "native/sdk_native_build.hpp"
+#include "runtime/bounds_check.hpp"
 #include "runtime/work_item_executor.hpp"
 
 namespace threefold {
@@ -45,7 +46,9 @@ void model_barrier(unsigned flags) {
 class SdkModelBackend final : public KernelBackend {
  public:
   SdkModelBackend(std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options)
-      : native_(std::move(native)), options_(options) {}
+      : native_(std::move(native)), options_(options) {
+    runtime::clear_buffers();  // the buffers of an earlier run are gone
+  }
 
   std::string execution_mode() const override {
     return "cycle model: HLS-transformed IR, timed, kernels as SystemC threads on bounded FIFOs";
@@ -54,6 +57,9 @@ class SdkModelBackend final : public KernelBackend {
   void bind_stream(const HostStream& stream) override { streams_.push_back(stream); }
 
   void launch(const KernelLaunch& launch) override {
+    for (const KernelArg& arg : launch.args)
+      if (arg.kind == KernelArg::Kind::buffer)
+        runtime::register_buffer(arg.buffer.data(), arg.buffer.size(), arg.name, arg.element_bytes);
     const model::KernelInfo* kernel = native_->program.kernel(launch.kernel);
     const auto entries = native_->entries_of(launch.kernel);
     if (!kernel || entries.empty()) throw std::invalid_argument("no kernel " + launch.kernel);
@@ -79,6 +85,7 @@ class SdkModelBackend final : public KernelBackend {
     model::CycleSimOptions sim_options;
     sim_options.clock_mhz = options_.clock_mhz;
     sim_options.depth_overrides = options_.depths;
+    sim_options.max_cycles = options_.max_cycles;
     model::CycleSim sim(sim_options);
     std::vector<model::ChannelSite> sites;
     for (const model::RuntimeSite& s : native_->sites)
@@ -87,6 +94,11 @@ class SdkModelBackend final : public KernelBackend {
                        s.location, s.argument});
     sim.attach_sdk(native_->object, sites, model::display_kernel_name);
     native_->bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
+    native_->bind_bounds_check(tf_rt_bounds_check);
+    std::vector<runtime::AccessSite> access_sites;
+    for (const model::SdkAccessSite& s : native_->access_sites)
+      access_sites.push_back({s.kernel, s.parameter, s.location, s.store});
+    runtime::set_access_sites(std::move(access_sites));
     cycles_counter =
         static_cast<uint64_t*>(native_->object->symbol(model::cycles_counter_symbol));
     for (const model::KernelTiming& k : model::read_timing_table(*native_->object).kernels)

@@ -26,6 +26,7 @@ namespace threefold {
 struct SdkModelOptions {
   double clock_mhz = 0;                  // 0: the estimated fmax
   std::map<std::string, int> depths;     // channel depth overrides by name ("ch[2]")
+  uint64_t max_cycles = 0;               // 0: none; past it the run ends with RunawayError
 };
 
 std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,

@@ -14,10 +14,14 @@ namespace {
 
 // The work-item functions as the front end's spir64 IR names them.
 constexpr std::pair<const char*, const char*> work_item_functions[] = {
-    {"_Z13get_global_idj", "get_global_id"},     {"_Z12get_local_idj", "get_local_id"},
-    {"_Z12get_group_idj", "get_group_id"},       {"_Z15get_global_sizej", "get_global_size"},
-    {"_Z14get_local_sizej", "get_local_size"},   {"_Z14get_num_groupsj", "get_num_groups"},
-    {"_Z17get_global_offsetj", "get_global_offset"}, {"_Z12get_work_dimv", "get_work_dim"},
+    {"_Z13get_global_idj", "get_global_id"},
+    {"_Z12get_local_idj", "get_local_id"},
+    {"_Z12get_group_idj", "get_group_id"},
+    {"_Z15get_global_sizej", "get_global_size"},
+    {"_Z14get_local_sizej", "get_local_size"},
+    {"_Z14get_num_groupsj", "get_num_groups"},
+    {"_Z17get_global_offsetj", "get_global_offset"},
+    {"_Z12get_work_dimv", "get_work_dim"},
     {"_Z20get_global_linear_idv", "get_global_linear_id"},
     {"_Z19get_local_linear_idv", "get_local_linear_id"},
     {"_Z23get_enqueued_local_sizej", "get_enqueued_local_size"},

@@ -14,7 +14,7 @@
 namespace threefold {
 
 struct PoclChannelSite {
-  std::string file;      // the file's name, without its folder
+  std::string file;  // the file's name, without its folder
   unsigned line = 0;
   std::string function;  // the function the call is in (a kernel or a helper)
   std::string channel;   // a channel's name (without an element) or a host pipe argument's
@@ -23,8 +23,8 @@ struct PoclChannelSite {
 
 struct PoclKernelUse {
   std::set<std::string> work_item_functions;  // "get_global_id", ... reached from the kernel
-  bool compute_id = false;                     // reaches get_compute_id()
-  bool channels = false;                       // reaches a channel or pipe operation
+  bool compute_id = false;                    // reaches get_compute_id()
+  bool channels = false;                      // reaches a channel or pipe operation
 };
 
 struct PoclProgramFacts {

@@ -53,10 +53,24 @@ typedef struct {
   uint reserved[4];
 } __tf_ring;
 
+/* OpenCL 2.0's atomic_load_explicit & co. as clang's builtins for them: PoCL 3.1's kernel
+ * header declares the C11-style atomics only for its own OpenCL C version, 1.2. Same semantics:
+ * an order and a scope, device scope here. */
+#define __TF_LOAD(p, order) __opencl_atomic_load((p), (order), __OPENCL_MEMORY_SCOPE_DEVICE)
+#define __TF_STORE(p, v, order) \
+  __opencl_atomic_store((p), (v), (order), __OPENCL_MEMORY_SCOPE_DEVICE)
+#define __TF_EXCHANGE(p, v, order) \
+  __opencl_atomic_exchange((p), (v), (order), __OPENCL_MEMORY_SCOPE_DEVICE)
+#define __TF_ADD(p, v) \
+  __opencl_atomic_fetch_add((p), (v), __ATOMIC_SEQ_CST, __OPENCL_MEMORY_SCOPE_DEVICE)
+#define __TF_SUB(p, v) \
+  __opencl_atomic_fetch_sub((p), (v), __ATOMIC_SEQ_CST, __OPENCL_MEMORY_SCOPE_DEVICE)
+
 #define TF_ERROR_UNKNOWN_RING 1 /* a channel address or pipe index the epilogue does not know */
 #define TF_ERROR_VALUE_SIZE 2   /* a value whose size is not the ring's */
 
-/* The shared allocation, set once per run by the epilogue's __tf_setup kernel. */
+/* The shared allocation: each of the epilogue's wrapper kernels sets its own copy (PoCL gives
+ * every kernel its own program-scope variables) before it calls the user's kernel. */
 __global uchar* __tf_state;
 
 int __tf_channel_index(const __global void* address); /* defined by the epilogue */
@@ -64,20 +78,18 @@ int __tf_channel_index(const __global void* address); /* defined by the epilogue
 __global __tf_control* __tf_control_block(void) { return (__global __tf_control*)__tf_state; }
 
 bool __tf_stopped(void) {
-  return atomic_load_explicit(&__tf_control_block()->stop, memory_order_acquire,
-                              memory_scope_device) != 0;
+  return __TF_LOAD(&__tf_control_block()->stop, __ATOMIC_ACQUIRE) != 0;
 }
 
 void __tf_fail(int code, int line, int value) {
   __global __tf_control* control = __tf_control_block();
   int none = 0;
-  if (atomic_compare_exchange_strong_explicit(&control->error, &none, code, memory_order_seq_cst,
-                                              memory_order_seq_cst, memory_scope_device)) {
-    atomic_store_explicit(&control->error_line, line, memory_order_seq_cst, memory_scope_device);
-    atomic_store_explicit(&control->error_value, value, memory_order_seq_cst,
-                          memory_scope_device);
+  if (__opencl_atomic_compare_exchange_strong(&control->error, &none, code, __ATOMIC_SEQ_CST,
+                                              __ATOMIC_SEQ_CST, __OPENCL_MEMORY_SCOPE_DEVICE)) {
+    __TF_STORE(&control->error_line, line, __ATOMIC_SEQ_CST);
+    __TF_STORE(&control->error_value, value, __ATOMIC_SEQ_CST);
   }
-  atomic_store_explicit(&control->stop, 1, memory_order_seq_cst, memory_scope_device);
+  __TF_STORE(&control->stop, 1, __ATOMIC_SEQ_CST);
 }
 
 /* The ring, or 0 (after recording the error) when the index or the size is wrong. */
@@ -95,12 +107,12 @@ __global __tf_ring* __tf_ring_checked(int index, uint bytes, int line) {
 }
 
 void __tf_lock(__global __tf_ring* ring) {
-  while (atomic_exchange_explicit(&ring->lock, 1, memory_order_acquire, memory_scope_device)) {
+  while (__TF_EXCHANGE(&ring->lock, 1, __ATOMIC_ACQUIRE)) {
   }
 }
 
 void __tf_unlock(__global __tf_ring* ring) {
-  atomic_store_explicit(&ring->lock, 0, memory_order_release, memory_scope_device);
+  __TF_STORE(&ring->lock, 0, __ATOMIC_RELEASE);
 }
 
 __global uchar* __tf_slot(__global __tf_ring* ring, uint position) {
@@ -111,17 +123,15 @@ __global uchar* __tf_slot(__global __tf_ring* ring, uint position) {
  * it undoes before the index moves (so a counted operation has never completed). */
 bool __tf_try_read(__global __tf_ring* ring, void* value, bool waiting) {
   __tf_lock(ring);
-  const uint head = atomic_load_explicit(&ring->head, memory_order_relaxed, memory_scope_device);
-  const uint tail = atomic_load_explicit(&ring->tail, memory_order_relaxed, memory_scope_device);
+  const uint head = __TF_LOAD(&ring->head, __ATOMIC_RELAXED);
+  const uint tail = __TF_LOAD(&ring->tail, __ATOMIC_RELAXED);
   const bool ready = tail != head;
   if (ready) {
     const __global uchar* slot = __tf_slot(ring, head);
     uchar* out = (uchar*)value;
     for (uint i = 0; i < ring->value_bytes; ++i) out[i] = slot[i];
-    if (waiting)
-      atomic_fetch_sub_explicit(&ring->blocked_reads, 1, memory_order_seq_cst,
-                                memory_scope_device);
-    atomic_store_explicit(&ring->head, head + 1, memory_order_seq_cst, memory_scope_device);
+    if (waiting) __TF_SUB(&ring->blocked_reads, 1);
+    __TF_STORE(&ring->head, head + 1, __ATOMIC_SEQ_CST);
   }
   __tf_unlock(ring);
   return ready;
@@ -129,20 +139,18 @@ bool __tf_try_read(__global __tf_ring* ring, void* value, bool waiting) {
 
 bool __tf_try_write(__global __tf_ring* ring, const void* value, bool waiting) {
   __tf_lock(ring);
-  const uint head = atomic_load_explicit(&ring->head, memory_order_relaxed, memory_scope_device);
-  const uint tail = atomic_load_explicit(&ring->tail, memory_order_relaxed, memory_scope_device);
+  const uint head = __TF_LOAD(&ring->head, __ATOMIC_RELAXED);
+  const uint tail = __TF_LOAD(&ring->tail, __ATOMIC_RELAXED);
   const bool room = tail - head < ring->capacity;
   if (room) {
     __global uchar* slot = __tf_slot(ring, tail);
     const uchar* in = (const uchar*)value;
     for (uint i = 0; i < ring->value_bytes; ++i) slot[i] = in[i];
-    if (waiting)
-      atomic_fetch_sub_explicit(&ring->blocked_writes, 1, memory_order_seq_cst,
-                                memory_scope_device);
-    atomic_store_explicit(&ring->tail, tail + 1, memory_order_seq_cst, memory_scope_device);
+    if (waiting) __TF_SUB(&ring->blocked_writes, 1);
+    __TF_STORE(&ring->tail, tail + 1, __ATOMIC_SEQ_CST);
     const uint fill = tail + 1 - head;
-    if (fill > atomic_load_explicit(&ring->max_fill, memory_order_relaxed, memory_scope_device))
-      atomic_store_explicit(&ring->max_fill, fill, memory_order_relaxed, memory_scope_device);
+    if (fill > __TF_LOAD(&ring->max_fill, __ATOMIC_RELAXED))
+      __TF_STORE(&ring->max_fill, fill, __ATOMIC_RELAXED);
   }
   __tf_unlock(ring);
   return room;
@@ -153,20 +161,29 @@ void __tf_zero(void* value, uint bytes) {
   for (uint i = 0; i < bytes; ++i) out[i] = 0;
 }
 
+/* Whether an attempt could succeed, without the lock: waiting operations spin on this, so the
+ * lock is only contended when something changed. */
+bool __tf_readable(__global __tf_ring* ring) {
+  return __TF_LOAD(&ring->tail, __ATOMIC_ACQUIRE) != __TF_LOAD(&ring->head, __ATOMIC_ACQUIRE);
+}
+
+bool __tf_writable(__global __tf_ring* ring) {
+  return __TF_LOAD(&ring->tail, __ATOMIC_ACQUIRE) - __TF_LOAD(&ring->head, __ATOMIC_ACQUIRE) <
+         ring->capacity;
+}
+
 void __tf_ring_read(int index, void* value, uint bytes, int line) {
   __global __tf_ring* ring = __tf_ring_checked(index, bytes, line);
   bool waiting = false;
   while (ring && !__tf_stopped()) {
-    if (__tf_try_read(ring, value, waiting)) return;
+    if (__tf_readable(ring) && __tf_try_read(ring, value, waiting)) return;
     if (!waiting) {
       waiting = true;
-      atomic_store_explicit(&ring->read_line, line, memory_order_seq_cst, memory_scope_device);
-      atomic_fetch_add_explicit(&ring->blocked_reads, 1, memory_order_seq_cst,
-                                memory_scope_device);
+      __TF_STORE(&ring->read_line, line, __ATOMIC_SEQ_CST);
+      __TF_ADD(&ring->blocked_reads, 1);
     }
   }
-  if (waiting)
-    atomic_fetch_sub_explicit(&ring->blocked_reads, 1, memory_order_seq_cst, memory_scope_device);
+  if (waiting) __TF_SUB(&ring->blocked_reads, 1);
   __tf_zero(value, bytes);
 }
 
@@ -181,17 +198,14 @@ void __tf_ring_write(int index, const void* value, uint bytes, int line) {
   __global __tf_ring* ring = __tf_ring_checked(index, bytes, line);
   bool waiting = false;
   while (ring && !__tf_stopped()) {
-    if (__tf_try_write(ring, value, waiting)) return;
+    if (__tf_writable(ring) && __tf_try_write(ring, value, waiting)) return;
     if (!waiting) {
       waiting = true;
-      atomic_store_explicit(&ring->write_line, line, memory_order_seq_cst, memory_scope_device);
-      atomic_fetch_add_explicit(&ring->blocked_writes, 1, memory_order_seq_cst,
-                                memory_scope_device);
+      __TF_STORE(&ring->write_line, line, __ATOMIC_SEQ_CST);
+      __TF_ADD(&ring->blocked_writes, 1);
     }
   }
-  if (waiting)
-    atomic_fetch_sub_explicit(&ring->blocked_writes, 1, memory_order_seq_cst,
-                              memory_scope_device);
+  if (waiting) __TF_SUB(&ring->blocked_writes, 1);
 }
 
 bool __tf_ring_write_nb(int index, const void* value, uint bytes, int line) {

@@ -41,8 +41,9 @@ PoclRings::PoclRings(cl_context context, std::vector<PoclRingSpec> rings)
           "values of {} bytes)",
           max_bytes >> 20, spec.name, capacity, spec.value_bytes));
   }
-  base_ = clSVMAlloc(context_, CL_MEM_READ_WRITE | CL_MEM_SVM_FINE_GRAIN_BUFFER | CL_MEM_SVM_ATOMICS,
-                     std::max<uint64_t>(offset, 256), 128);
+  base_ =
+      clSVMAlloc(context_, CL_MEM_READ_WRITE | CL_MEM_SVM_FINE_GRAIN_BUFFER | CL_MEM_SVM_ATOMICS,
+                 std::max<uint64_t>(offset, 256), 128);
   if (!base_)
     throw OpenClError("clSVMAlloc", CL_OUT_OF_RESOURCES,
                       "pocl: the rings need fine-grained shared virtual memory with atomics");
@@ -52,7 +53,7 @@ PoclRings::PoclRings(cl_context context, std::vector<PoclRingSpec> rings)
 }
 
 PoclRings::~PoclRings() {
-  if (base_ && !leaked_) clSVMFree(context_, base_);
+  if (base_) clSVMFree(context_, base_);
 }
 
 std::byte* PoclRings::slot(size_t ring, uint32_t position) const {

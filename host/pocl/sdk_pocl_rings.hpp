@@ -34,7 +34,7 @@ static_assert(sizeof(PoclRingControl) == 64 && sizeof(PoclRingHeader) == 64);
 inline constexpr int pocl_error_unknown_ring = 1, pocl_error_value_size = 2;
 
 struct PoclRingSpec {
-  std::string name;         // "ch", "ch[2]", or a host pipe's argument name
+  std::string name;  // "ch", "ch[2]", or a host pipe's argument name
   uint32_t value_bytes = 4;
   uint64_t min_capacity = 1;  // rounded up to a power of two
 };
@@ -70,18 +70,16 @@ class PoclRings {
     int code = 0, line = 0, value = 0;
   };
   std::optional<Error> error() const;
-  // Kernels may still run (an autorun kernel that never returns): the memory stays allocated.
-  void leak() { leaked_ = true; }
-
  private:
   PoclRingControl& control() const { return *static_cast<PoclRingControl*>(base_); }
-  PoclRingHeader& header(size_t ring) const { return static_cast<PoclRingHeader*>(base_)[ring + 1]; }
+  PoclRingHeader& header(size_t ring) const {
+    return static_cast<PoclRingHeader*>(base_)[ring + 1];
+  }
   std::byte* slot(size_t ring, uint32_t position) const;
 
   cl_context context_;
   std::vector<PoclRingSpec> specs_;
   void* base_ = nullptr;
-  bool leaked_ = false;
 };
 
 }  // namespace threefold

@@ -21,8 +21,8 @@ std::string checked(const std::string& text, const std::string& what) {
 }
 
 std::string epilogue(const model::SdkProgram& program) {
-  std::string text = fmt::format("\n/* threefold: generated for {} */\n",
-                                 program.source.filename().string());
+  std::string text =
+      fmt::format("\n/* threefold: generated for {} */\n", program.source.filename().string());
   text += "int __tf_channel_index(const __global void* __tf_address) {\n";
   text += "  const __global uchar* __tf_at = (const __global uchar*)__tf_address;\n";
   uint64_t ring = 0;
@@ -36,18 +36,41 @@ std::string epilogue(const model::SdkProgram& program) {
     ring += elements;
   }
   text += "  return -1;\n}\n\n";
-  text += fmt::format("__kernel void {}(__global uchar* state) {{ __tf_state = state; }}\n",
-                      pocl_setup_kernel);
-  for (const model::KernelInfo& k : program.kernels)
-    if (k.autorun)
-      text += fmt::format("__kernel void {}(void) {{\n  while (!__tf_stopped()) {}();\n}}\n",
-                          pocl_autorun_wrapper(k.name), k.name);
+  // PoCL builds each kernel into a shared object of its own, each with its own copy of the
+  // program-scope variables: every kernel the host enqueues is a wrapper that hands the rings
+  // to its copy first.
+  for (const model::KernelInfo& k : program.kernels) {
+    if (k.autorun) {
+      text += fmt::format(
+          "__kernel void {}(__global uchar* __tf_rings) {{\n"
+          "  __tf_state = __tf_rings;\n"
+          "  while (!__tf_stopped()) {}();\n"
+          "}}\n",
+          pocl_autorun_wrapper(k.name), k.name);
+      continue;
+    }
+    std::string params, args;
+    for (const model::KernelParam& p : k.params) {
+      // A pipe is what the prelude's `pipe` makes of it: a value of the element type.
+      const std::string type =
+          p.kind == model::KernelParam::Kind::pipe ? "const " + p.pointee_type : p.type;
+      params += fmt::format(", {} {}", type, p.name);
+      args += fmt::format("{}{}", args.empty() ? "" : ", ", p.name);
+    }
+    text += fmt::format(
+        "__kernel void {}(__global uchar* __tf_rings{}) {{\n"
+        "  __tf_state = __tf_rings;\n"
+        "  {}({});\n"
+        "}}\n",
+        pocl_launch_wrapper(k.name), params, k.name, args);
+  }
   return text;
 }
 
 }  // namespace
 
 std::string pocl_autorun_wrapper(const std::string& kernel) { return "__tf_autorun_" + kernel; }
+std::string pocl_launch_wrapper(const std::string& kernel) { return "__tf_launch_" + kernel; }
 
 PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
                                            const model::SdkProgram& program) {
@@ -58,7 +81,9 @@ PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
                             checked(prelude.string(), "the prelude's path"),
                             checked(file.string(), "the kernel file's path"));
   result.text += epilogue(program);
-  result.options = "-cl-std=CL2.0";
+  // -w: PoCL's clang would print "N warnings generated." on stderr (the SDK's attributes and
+  // pragmas it does not know), and only when the program is not in PoCL's cache.
+  result.options = "-cl-std=CL2.0 -w";
   for (const auto& [name, value] : source.defines)
     result.options += " -D" + checked(value.empty() ? name : name + "=" + value, "the define");
   result.options += " -I" + checked(file.parent_path().string(), "the kernel's folder");

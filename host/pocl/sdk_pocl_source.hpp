@@ -6,8 +6,10 @@
 //   <epilogue generated from the front end's SdkProgram>
 //
 // The epilogue defines __tf_channel_index (a channel element's address to its ring: the
-// channels' elements in declaration order, ring 0 first), the __tf_setup kernel that hands the
-// run's shared rings to the program, and per autorun kernel a wrapper kernel that calls it
+// channels' elements in declaration order, ring 0 first) and the kernels the host enqueues: per
+// kernel a wrapper taking the run's rings as an extra first argument (PoCL builds each kernel
+// into a shared object with its own program-scope variables, so each wrapper sets its copy of
+// the prelude's ring pointer) that calls the user's kernel; for an autorun kernel, calls it
 // again each time it returns until the host stops the run. The build options are the user's
 // -D and -I (the kernel's folder first, as the front end and aoc take them) and -cl-std=CL2.0
 // (program-scope variables, atomics with memory orders).
@@ -27,7 +29,7 @@ struct PoclProgramSource {
 PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
                                            const model::SdkProgram& program);
 
-inline constexpr const char* pocl_setup_kernel = "__tf_setup";
+std::string pocl_launch_wrapper(const std::string& kernel);   // "__tf_launch_<kernel>"
 std::string pocl_autorun_wrapper(const std::string& kernel);  // "__tf_autorun_<kernel>"
 
 }  // namespace threefold

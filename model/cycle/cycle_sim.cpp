@@ -48,6 +48,7 @@ uint64_t KernelStats::stalled_cycles() const {
 struct CycleSim::Module {
   std::shared_ptr<NativeModule> native;
   std::vector<ChannelSite> sites;
+  std::vector<LoopSite> loop_sites;
   uint64_t* cycles = nullptr;
   uint64_t* bytes = nullptr;
 };
@@ -145,6 +146,10 @@ void CycleSim::attach_module(const std::shared_ptr<NativeModule>& native,
   estimated_fmax_mhz_ =
       estimated_fmax_mhz_ == 0 ? table.fmax_mhz : std::min(estimated_fmax_mhz_, table.fmax_mhz);
   module->sites = std::move(sites);
+  module->loop_sites = table.loop_sites;
+  for (LoopSite& l : module->loop_sites) l.kernel = display_name(l.kernel);
+  native->function<void(void (*)(int))>("tf_model_bind_yield")(
+      [](int loop_site) { active_sim->kernel_yield(loop_site); });
   for (const KernelTiming& k : table.kernels) {
     const std::string name = display_name(k.name);
     if (kernels_.count(name))
@@ -324,10 +329,44 @@ void CycleSim::kernel_write(void* channel, Int4 value, int site) {
   kernel_channel(2, channel, &value, sizeof value, site);
 }
 
+void CycleSim::check_cycle_limit(const Kernel& k, const std::string& where) {
+  if (options_.max_cycles == 0 || now_cycles() <= options_.max_cycles) return;
+  std::vector<std::string> running;
+  for (const auto& [name, other] : kernels_)
+    if (other->live && !other->autorun) running.push_back(name);
+  throw RunawayError(fmt::format(
+      "the run passed --max-cycles {} at cycle {} ({:.3f} us); kernel {} {}; still running: {}",
+      options_.max_cycles, now_cycles(), double(now_cycles()) / options_.clock_mhz, k.name, where,
+      running.empty() ? "only autorun kernels" : fmt::format("{}", fmt::join(running, ", "))));
+}
+
+void CycleSim::kernel_yield(int loop_site) {
+  Kernel& k = *current_;
+  if (k.abort) throw SimulationAborted{};
+  flush(k);
+  const auto& sites = k.module->loop_sites;
+  check_cycle_limit(k, loop_site >= 0 && size_t(loop_site) < sites.size()
+                           ? fmt::format("loops without channel operations in its loop at {}",
+                                         sites[size_t(loop_site)].location)
+                           : "loops without channel operations");
+}
+
+// A kernel's error ends the run: every process unwinds at its next wait (sc_stop would end
+// SystemC for good, and a process may run many simulations).
+void CycleSim::fail(std::exception_ptr error) {
+  if (!failure_) failure_ = error;
+  aborting_ = true;
+  for (auto& [name, k] : kernels_)
+    if (k->live) k->abort = true;
+  for (auto& [address, c] : channels_) c->changed.notify(sc_core::SC_ZERO_TIME);
+  events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
+}
+
 int CycleSim::kernel_channel(int op, void* channel, void* value, int bytes, int site) {
   Kernel& k = *current_;
   if (k.abort) throw SimulationAborted{};
   flush(k);
+  check_cycle_limit(k, fmt::format("was at its channel operation at {}", describe_site(k, site)));
   Channel& c = channel_at(channel, k.module, site);
   const size_t size = size_t(std::clamp(bytes, 0, max_channel_payload_bytes));
   switch (op) {
@@ -431,6 +470,8 @@ void CycleSim::launch(const std::string& name, std::function<void()> body, uint6
           body();
           flush(k);
         } catch (const SimulationAborted&) {
+        } catch (...) {
+          fail(std::current_exception());
         }
         set_state(k, idle);
         k.live = false;
@@ -466,6 +507,8 @@ void CycleSim::launch_autorun(const std::string& name, std::function<void()> bod
             ++k.stats.invocations;
           }
         } catch (const SimulationAborted&) {
+        } catch (...) {
+          fail(std::current_exception());
         }
         set_state(k, idle);
         k.live = false;
@@ -573,6 +616,11 @@ void CycleSim::run(std::function<void()> host) {
       },
       sc_core::sc_gen_unique_name("host"), &options);
   sc_core::sc_start();
+  if (failure_) {
+    aborting_ = false;
+    for (auto& [address, c] : channels_) c->queue.clear();
+    std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
   if (!host_done || running_invocations_ > 0 || live_host_threads_ > 0) report_deadlock();
   if (host_error) std::rethrow_exception(host_error);
 }

@@ -97,6 +97,14 @@ struct CycleSimOptions {
   // Depth of every channel by name, overriding the declared one (depth search, --depth).
   std::map<std::string, int> depth_overrides;
   bool record_waves = false;
+  uint64_t max_cycles = 0;  // 0: none; a run going past it ends with RunawayError
+};
+
+// A run that reached CycleSimOptions::max_cycles: names the kernels still running and, for one
+// looping without channel operations, its loop.
+class RunawayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class CycleSim {
@@ -171,6 +179,8 @@ class CycleSim {
   // kernel_channel of the active simulation, for binding a module's shim.
   static int channel_entry(int op, void* channel, void* value, int bytes, int site);
   Int4 kernel_read(void* channel, int site);
+  // From a loop latch of a kernel that counted many cycles without synchronising.
+  void kernel_yield(int loop_site);
   void kernel_write(void* channel, Int4 value, int site);
 
  private:
@@ -186,6 +196,8 @@ class CycleSim {
   void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
   void push(Channel& c, const void* value, int bytes, uint64_t origin_cycle);
   void stop_autorun();
+  void check_cycle_limit(const Kernel& k, const std::string& where);
+  void fail(std::exception_ptr error);
   void attach_module(const std::shared_ptr<NativeModule>& native, std::vector<ChannelSite> sites,
                      const std::function<std::string(const std::string&)>& display_name);
   FifoEntry pop(Channel& c);
@@ -206,6 +218,7 @@ class CycleSim {
   int live_host_threads_ = 0;
   bool host_blocked_ = false;
   std::string host_blocked_on_;
+  std::exception_ptr failure_;
   std::unique_ptr<struct CycleSimEvents> events_;
   WaveRecorder waves_;
   std::map<std::string, int> counter_signals_;

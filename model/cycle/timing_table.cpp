@@ -24,6 +24,8 @@ TimingTable read_timing_table(const NativeModule& module) {
   for (const auto& s : json.at("sites"))
     table.sites.push_back({s.at("kernel"), s.at("channel"), s.at("operation"), s.at("location"),
                            s.at("host_pipe").get<bool>()});
+  for (const auto& l : json.value("loop_sites", nlohmann::json::array()))
+    table.loop_sites.push_back({l.at("kernel"), l.at("location")});
   for (const auto& k : json.at("kernels")) {
     KernelTiming kernel{k.at("name"), k.at("straight_line_latency_cycles"), {}};
     if (k.contains("loops"))

@@ -20,6 +20,10 @@ struct LoopTiming {
   int latency_cycles = 0;
 };
 
+struct LoopSite {
+  std::string kernel, location;
+};
+
 struct KernelTiming {
   std::string name;
   int straight_line_latency_cycles = 0;
@@ -31,6 +35,7 @@ struct TimingTable {
   double fmax_mhz = 0;
   std::vector<ChannelSite> sites;
   std::vector<KernelTiming> kernels;
+  std::vector<LoopSite> loop_sites;  // what tf_model_yield's argument indexes
   const KernelTiming& kernel(const std::string& name) const;
 };
 

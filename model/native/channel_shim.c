@@ -27,3 +27,10 @@ tf_int4 tf_model_channel_read_at(struct tf_channel* channel, int site) {
 void tf_model_channel_write_at(struct tf_channel* channel, tf_int4 value, int site) {
   tf_write(channel, value, site);
 }
+
+/* A kernel looping without channel operations: the cycle model advances time (and may end it). */
+static void (*tf_yield_fn)(int);
+
+void tf_model_bind_yield(void (*yield)(int)) { tf_yield_fn = yield; }
+
+void tf_model_yield(int loop_site) { tf_yield_fn(loop_site); }

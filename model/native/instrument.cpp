@@ -54,6 +54,11 @@ std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& es
   const llvm::DataLayout& layout = module.getDataLayout();
   nlohmann::json table = {{"design", estimate.design}, {"fmax_mhz", estimate.fmax_mhz}};
   table["sites"] = nlohmann::json::array();
+  table["loop_sites"] = nlohmann::json::array();
+  llvm::FunctionCallee yield = module.getOrInsertFunction(
+      yield_fn, llvm::FunctionType::get(llvm::Type::getVoidTy(context),
+                                        {llvm::Type::getInt32Ty(context)}, false));
+  std::vector<std::pair<llvm::BasicBlock*, int>> guarded_latches;
   table["kernels"] = nlohmann::json::array();
 
   std::map<std::string, const KernelEstimate*> kernel_estimates;
@@ -118,7 +123,12 @@ std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& es
       const LoopEstimate& e = k.loops[i];
       llvm::SmallVector<llvm::BasicBlock*, 4> latches;
       preorder[i]->getLoopLatches(latches);
-      for (llvm::BasicBlock* latch : latches) additions.emplace_back(latch->getTerminator(), e.ii);
+      const int loop_site = int(table["loop_sites"].size());
+      table["loop_sites"].push_back({{"kernel", k.name}, {"location", e.location}});
+      for (llvm::BasicBlock* latch : latches) {
+        additions.emplace_back(latch->getTerminator(), e.ii);
+        guarded_latches.emplace_back(latch, loop_site);
+      }
       llvm::SmallVector<llvm::Loop::Edge, 4> exits;
       preorder[i]->getExitEdges(exits);
       for (const auto& [from, to] : exits)
@@ -138,6 +148,16 @@ std::string instrument_for_timing(llvm::Module& module, const DesignEstimate& es
       llvm::BasicBlock* on_edge = llvm::SplitEdge(edge.first, edge.second);
       add_to(cycles, latency, on_edge->getTerminator());
     }
+    for (const auto& [latch, loop_site] : guarded_latches) {
+      llvm::IRBuilder<> b(latch->getTerminator());
+      llvm::Value* over = b.CreateICmpUGT(
+          b.CreateLoad(cycles->getValueType(), cycles),
+          llvm::ConstantInt::get(cycles->getValueType(), yield_interval_cycles));
+      llvm::Instruction* then = llvm::SplitBlockAndInsertIfThen(over, latch->getTerminator(), false);
+      llvm::IRBuilder<>(then).CreateCall(
+          yield, {llvm::ConstantInt::get(llvm::Type::getInt32Ty(context), uint64_t(loop_site))});
+    }
+    guarded_latches.clear();
     table["kernels"].push_back(kernel_json);
   }
 

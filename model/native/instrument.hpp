@@ -23,6 +23,11 @@ inline constexpr const char* global_bytes_counter_symbol = "tf_model_global_byte
 inline constexpr const char* timing_table_symbol = "tf_model_timing";  // JSON, NUL-terminated
 inline constexpr const char* channel_read_at_fn = "tf_model_channel_read_at";
 inline constexpr const char* channel_write_at_fn = "tf_model_channel_write_at";
+// Called from a loop latch once the cycles counted since the last synchronisation pass
+// yield_interval_cycles: a kernel that loops without channel operations still lets simulated
+// time advance (and --max-cycles end it). Its argument indexes the table's "loop_sites".
+inline constexpr const char* yield_fn = "tf_model_yield";
+inline constexpr uint64_t yield_interval_cycles = uint64_t(1) << 20;
 
 struct ChannelSite {
   std::string kernel, channel, operation, location;  // operation: "read" or "write"

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <llvm/Bitcode/BitcodeReader.h>
 #include <llvm/Demangle/Demangle.h>
+#include <llvm/Analysis/ValueTracking.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Instructions.h>
@@ -16,6 +17,7 @@
 #include <stdexcept>
 
 #include "estimator/design_estimate.hpp"
+#include "frontend/debug_location.hpp"
 #include "frontend/kernel_ir.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "native/native_module.hpp"
@@ -124,7 +126,7 @@ void link_builtins(llvm::Module& module) {
 // address-space-qualified pointers, which its generic mangling cannot match).
 void check_resolved(const llvm::Module& module) {
   static const std::set<std::string> provided = {"tf_sdk_channel", "tf_sdk_work_item",
-                                                 "tf_sdk_barrier"};
+                                                 "tf_sdk_barrier", "tf_sdk_bounds_check"};
   std::vector<std::string> missing;
   for (const llvm::Function& f : module)
     if (f.isDeclaration() && !f.isIntrinsic() && !f.use_empty() &&
@@ -159,6 +161,49 @@ void add_launch_entry(llvm::Function& kernel, const std::string& symbol) {
   b.CreateRetVoid();
 }
 
+// A call before each load and store whose address derives from one of the kernel's __global
+// pointer parameters: (parameter, address, bytes, site). In golden, helper functions (not
+// inlined there) are not checked; in ir and timed everything is inlined into the kernels.
+std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
+  llvm::LLVMContext& context = module.getContext();
+  auto* global = llvm::PointerType::get(context, 1);
+  auto* i64 = llvm::Type::getInt64Ty(context);
+  auto* i32 = llvm::Type::getInt32Ty(context);
+  llvm::FunctionCallee check = module.getOrInsertFunction(
+      "tf_sdk_bounds_check",
+      llvm::FunctionType::get(llvm::Type::getVoidTy(context), {global, global, i64, i32}, false));
+  const llvm::DataLayout& layout = module.getDataLayout();
+  std::vector<SdkAccessSite> sites;
+  for (llvm::Function& f : module) {
+    if (!is_kernel(f)) continue;
+    std::vector<std::pair<llvm::Instruction*, bool>> accesses;
+    for (llvm::BasicBlock& block : f)
+      for (llvm::Instruction& inst : block)
+        if (llvm::isa<llvm::LoadInst>(inst) || llvm::isa<llvm::StoreInst>(inst))
+          accesses.emplace_back(&inst, llvm::isa<llvm::StoreInst>(inst));
+    for (const auto& [inst, store] : accesses) {
+      llvm::Value* pointer = llvm::getLoadStorePointerOperand(inst);
+      if (pointer->getType()->getPointerAddressSpace() != 1) continue;
+      // Through phis and selects too (a pointer stepped along a loop after the HLS transforms).
+      llvm::SmallVector<const llvm::Value*, 4> objects;
+      llvm::getUnderlyingObjects(pointer, objects, nullptr, 0);
+      if (objects.size() != 1) continue;
+      auto* param = llvm::dyn_cast<llvm::Argument>(const_cast<llvm::Value*>(objects.front()));
+      if (!param || param->getParent() != &f) continue;
+      llvm::Type* type = store ? llvm::cast<llvm::StoreInst>(inst)->getValueOperand()->getType()
+                               : inst->getType();
+      const int site = int(sites.size());
+      sites.push_back({f.getName().str(), param->getName().str(),
+                       location_of(inst->getDebugLoc()), store});
+      llvm::IRBuilder<> b(inst);
+      b.CreateCall(check, {param, pointer,
+                           llvm::ConstantInt::get(i64, layout.getTypeStoreSize(type)),
+                           llvm::ConstantInt::get(i32, uint64_t(site))});
+    }
+  }
+  return sites;
+}
+
 std::string printed(const llvm::Module& module) {
   std::string text;
   llvm::raw_string_ostream out(text);
@@ -189,6 +234,10 @@ std::vector<const SdkEntry*> SdkNative::entries_of(const std::string& kernel) co
 
 void* SdkNative::channel_address(const std::string& channel) const {
   return object->symbol((channel_prefix + channel).c_str());
+}
+
+void SdkNative::bind_bounds_check(BoundsCheckFn check) const {
+  object->function<void(BoundsCheckFn)>("tf_sdk_bind_bounds_check")(check);
 }
 
 void SdkNative::bind(ChannelFn channel, WorkItemFn work_item, BarrierFn barrier) const {
@@ -231,6 +280,8 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
     }
     native.entries.push_back(entry);
   }
+  if (build == SdkBuild::golden) run_pass_pipeline(module, "mem2reg");  // parameters out of allocas
+  native.access_sites = add_bounds_checks(module);
   for (const SdkEntry& entry : native.entries)
     add_launch_entry(*module.getFunction(entry.function), entry.launch_symbol);
   native.uses_barriers = define_work_item_functions(module);

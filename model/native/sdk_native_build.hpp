@@ -38,6 +38,12 @@ struct SdkEntry {
   std::string launch_symbol;
 };
 
+// A load or store through a kernel's __global pointer parameter (checked at run time).
+struct SdkAccessSite {
+  std::string kernel, parameter, location;
+  bool store = false;
+};
+
 struct SdkNative {
   std::shared_ptr<SharedObject> object;
   SdkProgram program;
@@ -45,6 +51,7 @@ struct SdkNative {
   std::vector<RuntimeSite> sites;
   std::vector<SdkEntry> entries;
   bool uses_barriers = false;  // some kernel calls barrier()
+  std::vector<SdkAccessSite> access_sites;  // what tf_sdk_bounds_check's site indexes
   // The kernel's entries (golden: one; ir and timed: one per compute unit).
   std::vector<const SdkEntry*> entries_of(const std::string& kernel) const;
   // The address of a program-scope channel (its first element).
@@ -54,6 +61,8 @@ struct SdkNative {
   using WorkItemFn = unsigned long (*)(int, unsigned);
   using BarrierFn = void (*)(unsigned);
   void bind(ChannelFn channel, WorkItemFn work_item, BarrierFn barrier) const;
+  using BoundsCheckFn = void (*)(const void*, const void*, uint64_t, int);
+  void bind_bounds_check(BoundsCheckFn check) const;
 };
 
 // tf_sdk_work_item's query for get_compute_id (the others are runtime::WorkItemQuery's).

@@ -22,3 +22,21 @@ unsigned long tf_sdk_work_item(int query, unsigned dimension) {
 }
 
 void tf_sdk_barrier(unsigned flags) { tf_barrier_fn(flags); }
+
+/* Every load and store through a kernel's __global pointer parameter. */
+static void (*tf_bounds_fn)(const void*, const void*, unsigned long, int);
+
+void tf_sdk_bind_bounds_check(void (*check)(const void*, const void*, unsigned long, int)) {
+  tf_bounds_fn = check;
+}
+
+void tf_sdk_bounds_check(const void* base, const void* address, unsigned long bytes, int site) {
+  tf_bounds_fn(base, address, bytes, site);
+}
+
+/* A kernel looping without channel operations: the cycle model advances time (and may end it). */
+static void (*tf_yield_fn)(int);
+
+void tf_model_bind_yield(void (*yield)(int)) { tf_yield_fn = yield; }
+
+void tf_model_yield(int loop_site) { tf_yield_fn(loop_site); }

@@ -112,6 +112,7 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
         case ArgValue::Kind::buffer: {
           arg.kind = KernelArg::Kind::buffer;
           arg.name = value.buffer;
+          arg.element_bytes = uint64_t(testbench.buffer(value.buffer)->type.bytes());
           std::vector<std::byte>& bytes = run.buffers.at(value.buffer);
           arg.buffer = std::span<std::byte>(bytes);
           break;

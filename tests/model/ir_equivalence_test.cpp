@@ -32,8 +32,7 @@ TEST_P(IrEquivalence, ModelIrRunsLikeGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedStreams, IrEquivalence,
-                         ::testing::Combine(::testing::Values("simple", "hostpipes", "combined",
-                                                              "channels"),
+                         ::testing::Combine(::testing::ValuesIn(design_names()),
                                             ::testing::Values("nstlogo", "moving_persons")),
                          [](const auto& param_info) {
                            return std::get<0>(param_info.param) + "_" +

@@ -59,8 +59,7 @@ TEST_P(ModelEquivalence, CycleModelRunsLikeGoldenAndItsReportAddsUp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedStreams, ModelEquivalence,
-                         ::testing::Combine(::testing::Values("simple", "hostpipes", "combined",
-                                                              "channels"),
+                         ::testing::Combine(::testing::ValuesIn(design_names()),
                                             ::testing::Values(MODEL_RECORDINGS)),
                          [](const auto& param_info) {
                            return std::get<0>(param_info.param) + "_" +

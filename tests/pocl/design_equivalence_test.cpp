@@ -63,7 +63,7 @@ std::string param_name(const ::testing::TestParamInfo<Param>& info) {
   return std::get<0>(info.param) + "_" + std::get<1>(info.param);
 }
 
-const auto designs = ::testing::Values("simple", "hostpipes", "combined", "channels");
+const auto designs = ::testing::ValuesIn(design_names());
 // The bundled scene takes 25-50 s per design: its own binary, labelled slow as well as pocl.
 #ifdef THREEFOLD_BUNDLED_SCENE
 INSTANTIATE_TEST_SUITE_P(BundledScene, DesignEquivalence,

@@ -33,7 +33,7 @@ class KernelParameters : public ::testing::Test {
 };
 
 TEST_F(KernelParameters, UnrollFactorChangesNothing) {
-  for (const char* design : {"simple", "hostpipes", "combined", "channels"}) {
+  for (const std::string& design : design_names()) {
     for (Target target : {Target::golden, Target::pocl}) {
       const DesignRun full = run(design, target);
       for (int unroll : {1, 7}) {

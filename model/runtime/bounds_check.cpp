@@ -1,0 +1,59 @@
+#include "runtime/bounds_check.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <mutex>
+
+namespace threefold::runtime {
+namespace {
+
+struct Buffer {
+  uint64_t bytes = 0;
+  std::string name;
+  uint64_t element_bytes = 1;
+};
+
+std::mutex registry_mutex;
+std::map<const void*, Buffer> buffers;  // by start address
+std::vector<AccessSite> access_sites;
+
+}  // namespace
+
+void set_access_sites(std::vector<AccessSite> sites) {
+  const std::lock_guard lock(registry_mutex);
+  access_sites = std::move(sites);
+}
+
+void register_buffer(const void* begin, uint64_t bytes, std::string name, uint64_t element_bytes) {
+  const std::lock_guard lock(registry_mutex);
+  buffers[begin] = {bytes, std::move(name), element_bytes == 0 ? 1 : element_bytes};
+}
+
+void clear_buffers() {
+  const std::lock_guard lock(registry_mutex);
+  buffers.clear();
+}
+
+}  // namespace threefold::runtime
+
+extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
+                                   int site) {
+  using namespace threefold::runtime;
+  const std::lock_guard lock(registry_mutex);
+  const auto found = buffers.find(base);
+  if (found == buffers.end()) return;
+  const Buffer& buffer = found->second;
+  const auto offset = static_cast<const char*>(address) - static_cast<const char*>(base);
+  if (offset >= 0 && uint64_t(offset) + bytes <= buffer.bytes) return;
+  const AccessSite unknown{"?", "?", "?", false};
+  const AccessSite& s =
+      site >= 0 && size_t(site) < access_sites.size() ? access_sites[size_t(site)] : unknown;
+  const int64_t index = offset >= 0 ? offset / int64_t(buffer.element_bytes)
+                                    : -((-offset + int64_t(buffer.element_bytes) - 1) /
+                                        int64_t(buffer.element_bytes));
+  throw OutOfBoundsError(fmt::format(
+      "{}: kernel {} {} buffer '{}' (parameter {}) at index {}, outside its {} elements",
+      s.location, s.kernel, s.store ? "writes" : "reads", buffer.name, s.parameter, index,
+      buffer.bytes / buffer.element_bytes));
+}

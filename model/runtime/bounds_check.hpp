@@ -1,0 +1,37 @@
+#pragma once
+// Global-memory bounds checks for the native builds of users' kernels: each load and store a
+// kernel makes through one of its __global pointer parameters calls
+//
+//   extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
+//                                      int site);
+//
+// (`base` is the parameter's value, the start of the buffer the host bound to it). An access
+// outside that buffer throws OutOfBoundsError naming the kernel, the buffer, the index and the
+// source line, before the access happens. Buffers are registered by the backend for the run;
+// a base that is not a registered buffer is not checked.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
+                                   int site);
+
+namespace threefold::runtime {
+
+class OutOfBoundsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct AccessSite {
+  std::string kernel, parameter, location;
+  bool store = false;
+};
+
+// The buffers and access sites of the current run (one run at a time per process).
+void set_access_sites(std::vector<AccessSite> sites);
+void register_buffer(const void* begin, uint64_t bytes, std::string name, uint64_t element_bytes);
+void clear_buffers();
+
+}  // namespace threefold::runtime
