@@ -212,6 +212,7 @@ endforeach()
 testbench_golden(autorun_deadlock 4)
 testbench_golden(syntax_error 1)
 testbench_golden(argument_mismatch 1)
+testbench_golden(two_writers 1)
 # ---- begin: users' kernels on pocl (host/pocl/sdk_pocl_backend.hpp) ---------------------------
 # testbench_pocl_golden(NAME STATUS ARGS...): `threefold verify --testbench NAME.yaml ARGS...`
 # exits STATUS and prints tests/golden/testbench_pocl_NAME.txt (no timings, no device name).

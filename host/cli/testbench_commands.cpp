@@ -5,12 +5,15 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "file/testbench_file.hpp"
+#include "estimator/channel_graph.hpp"
 #include "frontend/sdk_frontend.hpp"
+#include "frontend/sdk_hls.hpp"
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
 #include "pocl/sdk_pocl_backend.hpp"
@@ -43,6 +46,21 @@ std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Tes
       fmt::format("target {}: a testbench runs on golden, pocl, ir or model", target));
 }
 
+// aoc refuses a channel with two writers (and the other errors of `threefold check`): so do
+// the builds, instead of running a program whose result depends on the build.
+void refuse_what_check_refuses(const model::SdkSource& source) {
+  model::SdkModule module = model::compile_sdk_source(source);
+  model::prepare_for_hls(module);
+  const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
+  if (!graph.has_errors()) return;
+  std::set<std::string> printed;
+  for (const model::CheckFinding& f : graph.findings)
+    if (f.severity == model::CheckFinding::Severity::error && printed.insert(f.message).second)
+      fmt::print(stderr, "error: {}\n", f.message);
+  fmt::print(stderr, "{}: refused (see `threefold check`)\n", source.file.string());
+  exit_with(VerifyStatus::error);
+}
+
 }  // namespace
 
 void run_testbench_command(const TestbenchCommand& command, bool verify) {
@@ -50,6 +68,7 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
   const model::SdkSource source{tb.kernel_files.front(), tb.defines, tb.include_dirs};
   const model::SdkModule parsed = model::compile_sdk_source(source);
   testbench::check_against_program(tb, parsed.program);
+  refuse_what_check_refuses(source);
   fmt::print("testbench {} ({} launch{}, kernel file {})\n", command.testbench.filename().string(),
              tb.launches.size(), tb.launches.size() == 1 ? "" : "es",
              tb.kernel_files.front().filename().string());

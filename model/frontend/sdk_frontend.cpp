@@ -606,9 +606,13 @@ bool rewrite_helper_locals(const Attempt& attempt, std::map<std::string, std::st
 
 }  // namespace
 
-SdkModule compile_sdk_source(const SdkSource& source) {
+SdkModule compile_sdk_source(const SdkSource& given) {
+  // A bare file name gets "./": clang names the main file by the path it was given, and the
+  // kernels are found by comparing locations against it.
+  SdkSource source = given;
+  if (!source.file.has_parent_path()) source.file = std::filesystem::path(".") / source.file;
   if (!std::filesystem::exists(source.file))
-    throw FrontendError(fmt::format("{}: no such kernel file", source.file.string()));
+    throw FrontendError(fmt::format("{}: no such kernel file", given.file.string()));
   std::map<std::string, std::string> replaced;
   Attempt attempt = compile_once(source, replaced);
   if (attempt.failed && !attempt.helper_locals.empty() &&
