@@ -238,53 +238,38 @@ testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)
 add_test(NAME layers/no_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_layers.cmake)
 set_tests_properties(layers/no_upward_include PROPERTIES LABELS unit TIMEOUT 30)
+# testbench_command(TEST STATUS GOLDEN ARGS...): `threefold ARGS...` run in the source folder exits
+# STATUS and prints tests/golden/GOLDEN.txt (GOLDEN "": the exit status only).
+function(testbench_command test status golden)
+  set(golden_file "")
+  if(golden)
+    set(golden_file -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${golden}.txt)
+  endif()
+  add_test(NAME testbench/${test}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR} ${golden_file}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold> ${ARGN})
+  set_tests_properties(testbench/${test} PROPERTIES LABELS model TIMEOUT 120)
+endfunction()
+set(tb tests/testbenches)
 # The same deadlock found by the cycle model, naming both autorun kernels and their lines.
-add_test(NAME testbench/sdk_autorun_deadlock_model
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=4 -DDIR=${CMAKE_SOURCE_DIR}
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_autorun_deadlock_model.txt
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/autorun_deadlock.yaml
-                    --target model)
-set_tests_properties(testbench/sdk_autorun_deadlock_model PROPERTIES LABELS model TIMEOUT 120)
+testbench_command(sdk_autorun_deadlock_model 4 testbench_autorun_deadlock_model
+                  run --testbench ${tb}/autorun_deadlock.yaml --target model)
 # depths --testbench: the channel sizes a user's kernels need, found on the cycle model.
-add_test(NAME testbench/sdk_depths_autorun_stage
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DDIR=${CMAKE_SOURCE_DIR}
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_depths_autorun_stage.txt
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> depths --testbench tests/testbenches/autorun_stage.yaml
-                    --max-depth 64)
-set_tests_properties(testbench/sdk_depths_autorun_stage PROPERTIES LABELS model TIMEOUT 120)
+testbench_command(sdk_depths_autorun_stage 0 testbench_depths_autorun_stage
+                  depths --testbench ${tb}/autorun_stage.yaml --max-depth 64)
+# A kernel that loops forever without a channel operation ends at --max-cycles on the model,
+# naming the kernel and its loop, and at --timeout on golden: exit status 5 on both.
+testbench_command(sdk_spin_forever_model 5 testbench_spin_forever_model
+                  run --testbench ${tb}/spin_forever.yaml --target model --max-cycles 20000000)
+testbench_command(sdk_spin_forever_golden 5 ""
+                  run --testbench ${tb}/spin_forever.yaml --target golden --timeout 2)
+# An out-of-bounds write is reported with kernel, buffer, index and line (golden, then the model).
+testbench_command(sdk_out_of_bounds_golden 1 testbench_out_of_bounds_golden
+                  run --testbench ${tb}/out_of_bounds.yaml --target golden)
+testbench_command(sdk_out_of_bounds_model 1 testbench_out_of_bounds_model
+                  run --testbench ${tb}/out_of_bounds.yaml --target model)
 
 threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/sdk_model_timing_test.cpp
   LIBS threefold_testbench_runner)
-# A kernel that loops forever without a channel operation ends at --max-cycles on the model,
-# naming the kernel and its loop, and at --timeout on golden: exit status 5 on both.
-add_test(NAME testbench/sdk_spin_forever_model
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=5 -DDIR=${CMAKE_SOURCE_DIR}
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_spin_forever_model.txt
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/spin_forever.yaml
-                    --target model --max-cycles 20000000)
-add_test(NAME testbench/sdk_spin_forever_golden
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=5 -DDIR=${CMAKE_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/spin_forever.yaml
-                    --target golden --timeout 2)
-set_tests_properties(testbench/sdk_spin_forever_model testbench/sdk_spin_forever_golden
-                     PROPERTIES LABELS model TIMEOUT 120)
-# An out-of-bounds write is reported with kernel, buffer, index and line (golden, then the model).
-add_test(NAME testbench/sdk_out_of_bounds_golden
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DDIR=${CMAKE_SOURCE_DIR}
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_out_of_bounds_golden.txt
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/out_of_bounds.yaml
-                    --target golden)
-add_test(NAME testbench/sdk_out_of_bounds_model
-         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DDIR=${CMAKE_SOURCE_DIR}
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/testbench_out_of_bounds_model.txt
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
-                 -- $<TARGET_FILE:threefold> run --testbench tests/testbenches/out_of_bounds.yaml
-                    --target model)
-set_tests_properties(testbench/sdk_out_of_bounds_golden testbench/sdk_out_of_bounds_model
-                     PROPERTIES LABELS model TIMEOUT 120)

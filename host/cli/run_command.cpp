@@ -120,16 +120,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
       ->check(CLI::IsMember({"golden", "pocl", "model", "ir"}))
       ->default_str("golden");
-  cmd->add_option("--testbench", args->testbench.testbench,
-                  "A testbench file: run its kernels (golden, ir or model) instead of a design")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--timeout", args->testbench.timeout_s,
-                  "Testbench on golden or ir: seconds before a run that has not ended is stopped")
-      ->default_str("60");
-  cmd->add_option("--max-cycles", args->testbench.max_cycles,
-                  "Testbench on the model: modelled cycles before a run that has not ended is "
-                  "stopped (exit 5, naming the kernel and its loop); 0 for no limit")
-      ->default_str("1000000000");
+  add_testbench_options(*cmd, args->testbench,
+                        "A testbench file: run its kernels (golden, pocl, ir or model) instead of "
+                        "a design");
   cmd->add_option("--testbench-json", args->testbench.json,
                   "Testbench: write the per-build results as JSON");
   cmd->add_option("-o,--output", args->output, "Write disparity events to OUT.bin and OUT.csv");

@@ -63,6 +63,20 @@ void refuse_what_check_refuses(const model::SdkSource& source) {
 
 }  // namespace
 
+void add_testbench_options(CLI::App& command, TestbenchCommand& options, const std::string& help) {
+  command.add_option("--testbench", options.testbench, help)->check(CLI::ExistingFile);
+  command
+      .add_option("--timeout", options.timeout_s,
+                  "Testbench on golden, pocl or ir: seconds before a run that has not ended is "
+                  "stopped (exit 5)")
+      ->default_str("60");
+  command
+      .add_option("--max-cycles", options.max_cycles,
+                  "Testbench on the model: modelled cycles before a run that has not ended is "
+                  "stopped (exit 5, naming the kernel and its loop); 0 for no limit")
+      ->default_str("1000000000");
+}
+
 void run_testbench_command(const TestbenchCommand& command, bool verify) {
   Testbench tb = testbench::read_testbench(command.testbench);
   const model::SdkSource source{tb.kernel_files.front(), tb.defines, tb.include_dirs};

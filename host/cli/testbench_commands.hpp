@@ -1,6 +1,8 @@
 #pragma once
 // `run --testbench` and `verify --testbench`: a testbench file's kernels on one or several
 // builds (golden, ir, model), through the launch seam.
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,6 +17,9 @@ struct TestbenchCommand {
   uint64_t max_cycles = 1'000'000'000;  // model: a run still going after this many cycles ends
   std::filesystem::path json;
 };
+
+// --testbench (described by `help`), --timeout and --max-cycles.
+void add_testbench_options(CLI::App& command, TestbenchCommand& options, const std::string& help);
 
 // Prints the report; throws ExitStatus with a testbench::VerifyStatus other than identical.
 void run_testbench_command(const TestbenchCommand& command, bool verify);

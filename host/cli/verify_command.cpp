@@ -273,17 +273,10 @@ void add_verify_command(CLI::App& app) {
                   "from the reference")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "Also write the table as JSON");
-  cmd->add_option("--testbench", args->testbench.testbench,
-                  "A testbench file: run its kernels on every target (default golden,ir,model) "
-                  "and compare its buffers bit for bit (exit 3 on a difference, 4 on a deadlock)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--timeout", args->testbench.timeout_s,
-                  "Testbench on golden or ir: seconds before a run that has not ended is stopped")
-      ->default_str("60");
-  cmd->add_option("--max-cycles", args->testbench.max_cycles,
-                  "Testbench on the model: modelled cycles before a run that has not ended is "
-                  "stopped (exit 5, naming the kernel and its loop); 0 for no limit")
-      ->default_str("1000000000");
+  add_testbench_options(*cmd, args->testbench,
+                        "A testbench file: run its kernels on every target (default "
+                        "golden,ir,model) and compare its buffers bit for bit (exit 3 on a "
+                        "difference, 4 on a deadlock, 5 on a timeout)");
   add_stereo_options(*cmd, args->spec.config.params);
   add_kernel_options(*cmd, args->spec);
   add_model_options(*cmd, args->spec.model);
