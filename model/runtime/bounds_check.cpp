@@ -4,6 +4,7 @@
 
 #include <map>
 #include <mutex>
+#include <shared_mutex>
 
 namespace threefold::runtime {
 namespace {
@@ -14,7 +15,8 @@ struct Buffer {
   uint64_t element_bytes = 1;
 };
 
-std::mutex registry_mutex;
+// Written between runs, read by every checked access of every kernel thread: readers share it.
+std::shared_mutex registry_mutex;
 std::map<const void*, Buffer> buffers;  // by start address
 std::vector<AccessSite> access_sites;
 
@@ -40,7 +42,7 @@ void clear_buffers() {
 extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
                                    int site) {
   using namespace threefold::runtime;
-  const std::lock_guard lock(registry_mutex);
+  const std::shared_lock lock(registry_mutex);
   const auto found = buffers.find(base);
   if (found == buffers.end()) return;
   const Buffer& buffer = found->second;
