@@ -226,10 +226,13 @@ function(testbench_pocl_golden name status)
   set_tests_properties(testbench/pocl_${name} PROPERTIES LABELS pocl TIMEOUT 120
                        FIXTURES_REQUIRED opencl)
 endfunction()
-foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
-             host_pipe_loopback ii_two vector_channels)
+foreach(name compute_units autorun_stage polling_consumer host_pipe_loopback ii_two
+             vector_channels)
   testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
 endforeach()
+# A __local variable declared in a kernel is refused on pocl (PoCL shares a called kernel's
+# __local storage between concurrent work-groups): exit 1 with the reason.
+testbench_pocl_golden(local_barrier_wg16 1 --targets pocl --timeout 30)
 # pocl alone (golden stops first): its own deadlock report, and a kernel that never ends.
 testbench_pocl_golden(autorun_deadlock 4 --targets pocl --timeout 30)
 testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)

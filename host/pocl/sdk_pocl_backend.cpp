@@ -1,6 +1,7 @@
 #include "pocl/sdk_pocl_backend.hpp"
 
 #include <fmt/format.h>
+#include <llvm/IR/Module.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -117,7 +118,23 @@ class SdkPoclBackend final : public KernelBackend {
       : source_(source),
         module_(model::compile_sdk_source(source)),
         facts_(analyse_for_pocl(module_)),
-        timeout_(timeout) {}
+        timeout_(timeout) {
+    refuse_local_variables();
+  }
+
+  // PoCL runs the user's kernel as a function called from our wrapper kernel, and keeps a
+  // called function's __local variables in storage that concurrent work-groups share: the
+  // results would depend on PoCL's threads. Refused until the wrapper passes them as __local
+  // arguments.
+  void refuse_local_variables() const {
+    for (const llvm::GlobalVariable& g : module_.module->globals())
+      if (g.getAddressSpace() == 3)
+        throw std::runtime_error(fmt::format(
+            "pocl: {}: the __local variable {} declared in a kernel is not supported on the pocl "
+            "target yet (PoCL would share it between concurrent work-groups); __local pointer "
+            "arguments are",
+            source_.file.filename().string(), g.getName().str()));
+  }
 
   ~SdkPoclBackend() override {
     if (run_ && run_->rings && !stopped_) {
