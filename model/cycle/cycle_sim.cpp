@@ -449,17 +449,31 @@ std::optional<FifoEntry> CycleSim::try_host_read(const void* channel) {
   return pop(c);
 }
 
-void CycleSim::launch(const std::string& name, std::function<void()> body, uint64_t origin_cycle) {
+CycleSim::Kernel& CycleSim::kernel_named(const std::string& name) {
   const auto found = kernels_.find(name);
   if (found == kernels_.end())
     throw std::runtime_error(fmt::format("no kernel {} in the attached modules", name));
-  Kernel& k = *found->second;
+  return *found->second;
+}
+
+void CycleSim::launch(const std::string& name, std::function<void()> body, uint64_t origin_cycle) {
+  Kernel& k = kernel_named(name);
   if (k.live) throw std::logic_error(fmt::format("kernel {} launched while running", name));
+  k.origin_cycle = origin_cycle;
+  ++running_invocations_;
+  spawn_kernel(k, std::move(body), false);
+}
+
+void CycleSim::launch_autorun(const std::string& name, std::function<void()> body) {
+  spawn_kernel(kernel_named(name), std::move(body), true);
+}
+
+// One SystemC process per invocation of a launched kernel; an autorun kernel's process calls its
+// body again each time it returns, until the run stops it.
+void CycleSim::spawn_kernel(Kernel& k, std::function<void()> body, bool autorun) {
   k.live = true;
   k.abort = false;
-  k.origin_cycle = origin_cycle;
-  k.invocation_busy = k.invocation_bytes = 0;
-  ++running_invocations_;
+  k.autorun = autorun;
   sc_core::sc_spawn_options options;
   options.set_stack_size(kernel_stack_bytes);
   sc_core::sc_spawn(
@@ -467,14 +481,19 @@ void CycleSim::launch(const std::string& name, std::function<void()> body, uint6
         current_ = &k;
         set_state(k, running);
         try {
-          body();
-          flush(k);
+          do {
+            k.invocation_busy = k.invocation_bytes = 0;
+            body();
+            flush(k);
+            if (k.autorun) ++k.stats.invocations;
+          } while (k.autorun && !k.abort);
         } catch (const SimulationAborted&) {
         } catch (...) {
           fail(std::current_exception());
         }
         set_state(k, idle);
         k.live = false;
+        if (k.autorun) return;
         ++k.stats.invocations;
         if (options_.record_waves)
           waves_.change(k.invocations_signal, sc_core::sc_time_stamp().value(),
@@ -482,38 +501,7 @@ void CycleSim::launch(const std::string& name, std::function<void()> body, uint6
         --running_invocations_;
         events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
       },
-      sc_core::sc_gen_unique_name(name.c_str()), &options);
-}
-
-void CycleSim::launch_autorun(const std::string& name, std::function<void()> body) {
-  const auto found = kernels_.find(name);
-  if (found == kernels_.end())
-    throw std::runtime_error(fmt::format("no kernel {} in the attached modules", name));
-  Kernel& k = *found->second;
-  k.live = true;
-  k.abort = false;
-  k.autorun = true;
-  sc_core::sc_spawn_options options;
-  options.set_stack_size(kernel_stack_bytes);
-  sc_core::sc_spawn(
-      [this, &k, body = std::move(body)] {
-        current_ = &k;
-        set_state(k, running);
-        try {
-          while (!k.abort) {
-            k.invocation_busy = k.invocation_bytes = 0;
-            body();
-            flush(k);
-            ++k.stats.invocations;
-          }
-        } catch (const SimulationAborted&) {
-        } catch (...) {
-          fail(std::current_exception());
-        }
-        set_state(k, idle);
-        k.live = false;
-      },
-      sc_core::sc_gen_unique_name(name.c_str()), &options);
+      sc_core::sc_gen_unique_name(k.name.c_str()), &options);
 }
 
 // The host's program has returned and every launched invocation has finished: the autorun

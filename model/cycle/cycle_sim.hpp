@@ -196,6 +196,8 @@ class CycleSim {
   void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
   void push(Channel& c, const void* value, int bytes, uint64_t origin_cycle);
   void stop_autorun();
+  Kernel& kernel_named(const std::string& name);
+  void spawn_kernel(Kernel& k, std::function<void()> body, bool autorun);
   void check_cycle_limit(const Kernel& k, const std::string& where);
   void fail(std::exception_ptr error);
   void attach_module(const std::shared_ptr<NativeModule>& native, std::vector<ChannelSite> sites,
