@@ -74,26 +74,29 @@ add_custom_command(
   COMMENT "Simulating the bundled stereo scene")
 add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
 
-# The seed designs' host programs and their golden backend (kernels compiled as C++ at run time).
+# The seed designs' host programs, the launch seam's argument layout, and the golden build of
+# portability-header kernel files (compiled as C++ at run time).
 add_library(threefold_designs STATIC
-  backends/design_kernels.cpp
+  designs/design_config.cpp
+  backends/kernel_arguments.cpp
   designs/seed_designs.cpp
-  golden/golden_kernels.cpp
+  golden/golden_backend.cpp
   golden/golden_library.cpp
 )
-target_include_directories(threefold_designs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(threefold_designs PUBLIC threefold_stereo threefold_support PRIVATE threefold_warnings)
+target_include_directories(threefold_designs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${THREEFOLD_GENERATED_DIR})
+target_link_libraries(threefold_designs PUBLIC threefold_stereo threefold_support threefold_runtime
+                      PRIVATE threefold_warnings)
 
 # The PoCL backend: the same kernel files built by the OpenCL runtime.
-add_library(threefold_pocl STATIC pocl/opencl_device.cpp pocl/opencl_error.cpp pocl/pocl_kernels.cpp)
+add_library(threefold_pocl STATIC pocl/opencl_device.cpp pocl/opencl_error.cpp pocl/pocl_backend.cpp)
 target_include_directories(threefold_pocl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_pocl PUBLIC threefold_designs OpenCL::OpenCL PRIVATE threefold_warnings)
 
 # Every design on every build behind one call.
 add_library(threefold_runner STATIC
   designs/design_runner.cpp
-  model_ir/ir_kernels.cpp
-  model_cycle/model_kernels.cpp
+  model_ir/ir_backend.cpp
+  model_cycle/model_backend.cpp
   model_cycle/timing_report.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle
@@ -101,7 +104,7 @@ target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs t
 
 # Users' kernel files behind the launch seam (backends/kernel_backend.hpp): golden and ir on the
 # thread runtime, the cycle model, PoCL.
-add_library(threefold_sdk_backends STATIC backends/kernel_arguments.cpp golden/sdk_golden_backend.cpp
+add_library(threefold_sdk_backends STATIC golden/sdk_golden_backend.cpp
             model_cycle/sdk_model_backend.cpp pocl/sdk_pocl_analysis.cpp pocl/sdk_pocl_backend.cpp
             pocl/sdk_pocl_rings.cpp pocl/sdk_pocl_source.cpp)
 target_include_directories(threefold_sdk_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -31,6 +31,7 @@ add_library(threefold_model STATIC
   estimator/memories.cpp
   estimator/resources.cpp
   estimator/schedule.cpp
+  native/launch_entry.cpp
   native/native_module.cpp
   native/sdk_native_build.cpp
   native/instrument.cpp

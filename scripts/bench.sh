@@ -11,7 +11,7 @@ echo
 echo "== the seed designs on golden and pocl, bundled scene (one run each; the deadline scan dominates)"
 scene="$build_dir/scene"
 printf "%-10s %-7s %40s   %s\n" design target "speed (input events per wall second)" "ran as"
-for design in simple hostpipes combined channels; do
+for design in $(grep "^[a-z]" kernels/stereo/DESIGNS); do
   for target in golden pocl; do
     out=$("$build_dir/threefold" run --design "$design" --target "$target" "$scene/left.dat" "$scene/right.dat")
     speed=$(sed -n 's/^  simulator speed *\([^(]*\).*/\1/p' <<<"$out")

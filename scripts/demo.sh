@@ -27,7 +27,7 @@ echo "== Stratix V estimates of every design (threefold estimate; model/data hol
 "$tf" estimate --design all --brief
 echo
 echo "== the cycle model's timing report of every design (threefold run --target model)"
-for design in simple hostpipes combined; do
+for design in $(grep "^[a-z]" kernels/stereo/DESIGNS | grep -vx channels); do
   "$tf" run --design "$design" --target model --timeline "$out/${design}_timeline.csv" \
     "$scene/left.dat" "$scene/right.dat" | sed -n '/^timing/,$p'
   echo

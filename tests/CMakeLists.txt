@@ -60,7 +60,8 @@ threefold_gtest(model_ir_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/ir_equivalence_test.cpp
   LIBS threefold_runner)
 
-# No figure specific to a design in the estimator's code or data: it reads everything from the IR.
+# No figure specific to a design in the estimator or the builds: they read everything from the
+# IR, or take it from the launch.
 add_test(NAME model/no_design_specific_figures
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_no_design_figures.cmake)
 set_tests_properties(model/no_design_specific_figures PROPERTIES LABELS model TIMEOUT 30)
@@ -80,7 +81,7 @@ add_dependencies(pocl_scene_tests bundled_scene)
 # Discovered tests take one label; a ctest include file read after theirs adds "slow".
 set(slow_labels_file ${CMAKE_CURRENT_BINARY_DIR}/slow_labels.cmake)
 file(WRITE ${slow_labels_file} "")
-foreach(design simple hostpipes combined channels)
+foreach(design ${THREEFOLD_SEED_DESIGNS})
   file(APPEND ${slow_labels_file}
        "set_tests_properties(\"pocl/BundledScene/DesignEquivalence.GoldenAndPoclAreBitIdenticalAndMatchTheReference/${design}_scene\" PROPERTIES LABELS \"pocl;slow\")\n")
 endforeach()
@@ -145,7 +146,9 @@ function(cli_option_test name status label timeout)
 endfunction()
 set(cli_run run --design channels --target golden)
 cli_option_test(define_before_inputs 0 unit 60 ${cli_run} -D SCAN_UNROLL=64 -DCA2P_DEPTH=8)
-cli_option_test(define_bad_value 2 unit 60 ${cli_run} -D notavalue)
+cli_option_test(define_bad_value 2 unit 60 ${cli_run} -D =3)
+# `-D NAME` is NAME=1, as aoc and every C compiler take it (THREEFOLD_UNUSED_FLAG is read by no kernel).
+cli_option_test(define_bare_name 0 unit 60 ${cli_run} -D THREEFOLD_UNUSED_FLAG)
 cli_option_test(board_set_before_inputs 0 unit 60 ${cli_run} --board-set pcie_latency_us=5)
 cli_option_test(board_set_bad_value 2 unit 60 ${cli_run} --board-set pcie_latency_us)
 cli_option_test(depth_before_inputs 0 unit 60 ${cli_run} --depth ca2p=8)

@@ -5,9 +5,11 @@
 // process; an OpenCL build copies them in and out around the run).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,16 +19,16 @@ namespace threefold {
 
 struct KernelArg {
   enum class Kind { buffer, value, local_bytes, host_pipe } kind = Kind::value;
-  std::span<std::byte> buffer;      // buffer: the host memory bound to the parameter
-  std::string name;                 // buffer or host pipe: its name, for reports
-  uint64_t element_bytes = 1;       // buffer: its element size, for out-of-bounds reports
-  std::vector<std::byte> value;     // value: the parameter's bytes (scalar, vector, struct)
-  uint64_t local_bytes = 0;         // local_bytes: a __local pointer's size per work-group
+  std::span<std::byte> buffer;   // buffer: the host memory bound to the parameter
+  std::string name;              // buffer or host pipe: its name, for reports
+  uint64_t element_bytes = 1;    // buffer: its element size, for out-of-bounds reports
+  std::vector<std::byte> value;  // value: the parameter's bytes (scalar, vector, struct)
+  uint64_t local_bytes = 0;      // local_bytes: a __local pointer's size per work-group
 };
 
 struct KernelLaunch {
   std::string kernel;
-  std::vector<KernelArg> args;           // in parameter order
+  std::vector<KernelArg> args;            // in parameter order
   std::optional<runtime::NdRange> range;  // nullopt: a single-work-item launch
   int queue = 0;                          // launches on one queue run in order
 };
@@ -34,21 +36,43 @@ struct KernelLaunch {
 // A host pipe argument or an io("name") channel, fed by the host before the kernels run
 // (`host_writes`) or drained by it after they end.
 struct HostStream {
-  std::string name;           // host pipe: the parameter's name; io channel: its io("name")
+  std::string name;  // host pipe: the parameter's name; io channel: its io("name")
   bool host_writes = true;
-  int value_bytes = 4;        // bytes per value
+  int value_bytes = 4;           // bytes per value
   std::vector<std::byte> input;  // host_writes: the values, back to back
-  uint64_t count = 0;         // !host_writes: how many values the host reads at most
+  uint64_t count = 0;            // !host_writes: how many values the host reads at most
 };
 
 struct BackendResult {
   std::map<std::string, std::vector<std::byte>> stream_outputs;  // by HostStream name
-  std::vector<std::string> warnings;  // values left in channels, ...
+  std::vector<std::string> warnings;                             // values left in channels, ...
   std::map<std::string, int> channel_max_fill;
   uint64_t cycles = 0;  // the cycle model only: cycles from the first launch to the end
   double clock_mhz = 0;
 };
 
+// The host program's time, on the builds that model it (the cycle model): the program says
+// what it spends and what it sees, the build places it in simulated time and reports it.
+class HostClock {
+ public:
+  virtual ~HostClock() = default;
+  virtual uint64_t now_cycles() const = 0;
+  virtual double clock_mhz() const = 0;
+  // A host-side cost figure of the board profile, e.g. "host_disparity_ns_per_event".
+  virtual double host_figure(const std::string& name) const = 0;
+  // The host works for `cycles`; `what` names it in the timing report.
+  virtual void spend_cycles(uint64_t cycles, const std::string& what) = 0;
+  // `events` input events entered the system now (the timeline's input series).
+  virtual void input_arrived(uint64_t events) = 0;
+  // A result leaves the host at `at_cycle` for input that arrived at `origin_cycle` (latency).
+  virtual void output_produced(uint64_t origin_cycle, uint64_t at_cycle) = 0;
+  // `events` came back from the device (the report's device-event count).
+  virtual void device_events_received(uint64_t events) = 0;
+};
+
+// A host program drives a build through this, the way an OpenCL host drives a device: buffer
+// transfers, launches on in-order queues, clFinish, host pipes value by value, and its own work.
+// Launches may start late (at the next finish() or stream read), as clFlush allows.
 class KernelBackend {
  public:
   virtual ~KernelBackend() = default;
@@ -58,6 +82,38 @@ class KernelBackend {
   // runtime's DeadlockError or TimeoutError (golden) / model::DeadlockError (model).
   virtual BackendResult wait() = 0;
   virtual std::string execution_mode() const = 0;
+
+  // clFinish on every queue: the launches so far have ended; the program goes on.
+  virtual void finish() { throw_unsupported("finish between launches"); }
+  // clEnqueueWrite/ReadBuffer of `bytes`: host memory is shared with the native builds, so only
+  // a build that times the bus (the cycle model: PCIe) does anything.
+  virtual void transfer_to_device(uint64_t /*bytes*/) {}
+  virtual void transfer_from_device(uint64_t /*bytes*/) {}
+  // A host pipe value by value (bind_stream first, with no input / no count): the write may
+  // block while the pipe is full, the read until a value comes.
+  virtual void write_stream_value(const std::string& name, std::span<const std::byte> value) {
+    (void)name, (void)value;
+    throw_unsupported("host pipe writes value by value");
+  }
+  struct StreamValue {
+    std::vector<std::byte> bytes;
+    uint64_t origin_cycle = 0;  // the cycle model: when the input it derives from arrived
+  };
+  virtual StreamValue read_stream_value(const std::string& name) {
+    (void)name;
+    throw_unsupported("host pipe reads value by value");
+  }
+  // Runs `program` as the host (in the cycle model: a simulated host thread). `spawn_host`
+  // starts a second host thread inside it (a writer beside a reader); elsewhere it runs at once.
+  virtual void run_host(const std::function<void()>& program) { program(); }
+  virtual void spawn_host(const std::function<void()>& thread) { thread(); }
+  // The host's simulated time, or nullptr where the build does not model the host.
+  virtual HostClock* host_clock() { return nullptr; }
+
+ protected:
+  [[noreturn]] void throw_unsupported(const std::string& what) const {
+    throw std::logic_error(what + " is not available on this build yet (" + execution_mode() + ")");
+  }
 };
 
 }  // namespace threefold

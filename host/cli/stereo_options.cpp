@@ -21,9 +21,13 @@ void add_stereo_options(CLI::App& command, StereoParams& params) {
 namespace {
 
 // NAME=VALUE of a repeatable option (-D, --depth); a usage error naming the option otherwise.
+// `bare_value`: what a bare NAME means (aoc's and cc's `-D NAME` is NAME=1), or nullptr.
 std::pair<std::string, std::string> name_and_value(const char* option, const std::string& item,
-                                                   const char* expected) {
+                                                   const char* expected,
+                                                   const char* bare_value = nullptr) {
   const auto eq = item.find('=');
+  if (eq == std::string::npos && bare_value && !item.empty() && item[0] != '-')
+    return {item, bare_value};
   if (eq == std::string::npos || eq == 0)
     throw CLI::ValidationError(option,
                                std::string("expected ") + expected + ", got '" + item + "'");
@@ -53,13 +57,13 @@ void add_kernel_options(CLI::App& command, RunSpec& spec) {
           "-D,--define",
           [&spec](const std::vector<std::string>& items) {
             for (const auto& item : items) {
-              auto [name, value] = name_and_value("-D", item, "NAME=VALUE");
+              auto [name, value] = name_and_value("-D", item, "NAME or NAME=VALUE", "1");
               spec.config.extra_defines[name] = value;
             }
           },
-          "Kernel compile-time parameter NAME=VALUE (as for aoc; repeatable, one per -D); "
-          "overrides the options below")
-      ->type_name("NAME=VALUE")
+          "Kernel compile-time parameter NAME=VALUE, or NAME for NAME=1 (as for aoc; repeatable, "
+          "one per -D); overrides the options below")
+      ->type_name("NAME[=VALUE]")
       ->allow_extra_args(false);
   command
       .add_option("--unroll", spec.config.scan_unroll,

@@ -3,8 +3,9 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "golden/golden_kernels.hpp"
-#include "model_ir/ir_kernels.hpp"
+#include "golden/golden_backend.hpp"
+#include "model_ir/ir_backend.hpp"
+#include "stereo/stereo_config.h"
 
 namespace threefold {
 
@@ -30,6 +31,20 @@ std::optional<Target> parse_target(std::string_view name) {
   return std::nullopt;
 }
 
+PortableProgram portable_program(Design design, const KernelConfig& config) {
+  const SeedDesign& definition = seed_design(design);
+  PortableProgram program;
+  program.file = definition.kernel_file;
+  program.defines = config.defines();
+  program.kernels = definition.kernels;
+  program.concurrent_kernels = definition.concurrent_kernels;
+  program.largest_channel_depth = uint64_t(config.ca2p_depth);
+  // One invocation writes at most one value per event it reads, every pixel, and the end.
+  program.values_per_invocation =
+      config.packet_events + size_t(NUM_SCR) * config.params.width * config.params.height + 2;
+  return program;
+}
+
 RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
   RunOutcome outcome;
   const StereoParams& params = spec.config.params;
@@ -49,25 +64,30 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
   }
   const auto design = parse_design(spec.design);
   if (!design) throw std::invalid_argument("unknown design '" + spec.design + "'");
-  std::unique_ptr<DesignKernels> kernels;
+  const PortableProgram program = portable_program(*design, spec.config);
+  std::unique_ptr<KernelBackend> backend;
+  model::ModelBackend* timed = nullptr;
   switch (spec.target) {
     case Target::golden:
-      kernels = make_golden_kernels(*design, spec.config);
+      backend = make_golden_backend(program);
       break;
     case Target::pocl:
-      kernels = make_pocl_kernels(*design, spec.config, spec.pocl_mode);
+      backend = make_pocl_backend(program, spec.pocl_mode);
       break;
-    case Target::model:
-      kernels = model::make_model_kernels(*design, spec.config, spec.model);
+    case Target::model: {
+      auto model = model::make_model_backend(program, spec.model);
+      timed = model.get();
+      backend = std::move(model);
       break;
+    }
     case Target::ir:
-      kernels = model::make_ir_kernels(*design, spec.config);
+      backend = model::make_ir_backend(program);
       break;
   }
-  outcome.run = run_seed_design(*design, *kernels, events, params, spec.config.packet_events);
-  outcome.execution_mode = kernels->execution_mode();
-  outcome.channel_max_fill = kernels->channel_max_fill();
-  if (auto* timed = dynamic_cast<model::ModelKernels*>(kernels.get())) {
+  outcome.run = run_seed_design(*design, *backend, events, params, spec.config.packet_events);
+  outcome.execution_mode = backend->execution_mode();
+  outcome.channel_max_fill = outcome.run.backend.channel_max_fill;
+  if (timed) {
     outcome.timing = timed->report(events.size());
     if (!spec.model.waves.empty()) timed->write_waves(spec.model.waves);
   }

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "designs/seed_designs.hpp"
-#include "model_cycle/model_kernels.hpp"
-#include "pocl/pocl_kernels.hpp"
+#include "model_cycle/model_backend.hpp"
+#include "pocl/pocl_backend.hpp"
 
 namespace threefold {
 
@@ -30,9 +30,12 @@ struct RunOutcome {
   std::optional<model::TimingReport> timing;  // Target::model
 };
 
+// The kernel file of a seed design as the builds take it.
+PortableProgram portable_program(Design design, const KernelConfig& config);
+
 // The software reference ignores the target. With Target::model and spec.model.waves set, the
-// waveform is written too. Throws model::DeadlockError when the model deadlocks.
-// The software reference ignores the target. Throws std::invalid_argument for unknown designs.
+// waveform is written too. Throws model::DeadlockError when the model deadlocks, and
+// std::invalid_argument for unknown designs.
 RunOutcome run_design(const RunSpec& spec, std::span<const Event> events);
 
 }  // namespace threefold

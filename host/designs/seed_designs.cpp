@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace threefold {
@@ -23,92 +25,283 @@ size_t output_ints(size_t input_events, const StereoParams& p) {
   return (input_events + size_t(NUM_SCR) * p.width * p.height + 1) * AGG_STRIDE;
 }
 
+KernelArg buffer_arg(std::vector<int32_t>& data, const char* name) {
+  KernelArg arg;
+  arg.kind = KernelArg::Kind::buffer;
+  arg.buffer = std::as_writable_bytes(std::span(data));
+  arg.name = name;
+  arg.element_bytes = sizeof(int32_t);
+  return arg;
+}
+
+KernelArg int_arg(int32_t value) {
+  KernelArg arg;
+  arg.value.resize(sizeof value);
+  std::memcpy(arg.value.data(), &value, sizeof value);
+  return arg;
+}
+
+// A single-work-item launch.
+KernelLaunch task(std::string kernel, std::vector<KernelArg> args, int queue = 0) {
+  KernelLaunch launch;
+  launch.kernel = std::move(kernel);
+  launch.args = std::move(args);
+  launch.queue = queue;
+  return launch;
+}
+
+KernelArg pipe_arg(const char* name) {
+  KernelArg arg;
+  arg.kind = KernelArg::Kind::host_pipe;
+  arg.name = name;
+  return arg;
+}
+
+}  // namespace
+
+// What one host program shares across its steps: the build, the host's own stages (level
+// production unless the device did it, then disparity), and the host's time where it is modelled.
+class SeedHost {
+ public:
+  SeedHost(const SeedDesign& design, KernelBackend& backend, const StereoParams& params,
+           DesignRun& run)
+      : design_(design), backend_(backend), run_(run), stages_(params) {}
+
+  KernelBackend& backend() { return backend_; }
+  void launch(KernelLaunch launch) {
+    backend_.launch(launch);
+    ++run_.kernel_invocations;
+  }
+  void input_arrived(uint64_t events) {
+    if (HostClock* clock = backend_.host_clock()) {
+      origin_cycle_ = clock->now_cycles();
+      clock->input_arrived(events);
+    }
+  }
+  uint64_t origin_cycle() const { return origin_cycle_; }
+
+  // The host's stages on what the device returned, one event after another at the profile's
+  // cost per event; each disparity event is timed where the host produces it.
+  void host_work(size_t first_event, uint64_t origin_cycle) {
+    HostClock* clock = backend_.host_clock();
+    const double cycles_per_event =
+        clock ? clock->host_figure(design_.device_stage == "levels"
+                                       ? "host_disparity_ns_per_event"
+                                       : "host_level_and_disparity_ns_per_event") *
+                    clock->clock_mhz() / 1e3
+              : 0;
+    const uint64_t start = clock ? clock->now_cycles() : 0;
+    const size_t count = run_.device_events.size() - first_event;
+    for (size_t i = 0; i < count; ++i) {
+      const size_t before = run_.disparities.size();
+      const PixelEvent& e = run_.device_events[first_event + i];
+      if (design_.device_stage == "levels")
+        stages_.push_level(e, run_.disparities);
+      else
+        stages_.push(e, run_.disparities);
+      if (!clock) continue;
+      const auto at = start + uint64_t(std::llround(double(i + 1) * cycles_per_event));
+      for (size_t k = before; k < run_.disparities.size(); ++k)
+        clock->output_produced(origin_cycle, at);
+    }
+    if (clock) {
+      clock->device_events_received(count);
+      clock->spend_cycles(uint64_t(std::llround(double(count) * cycles_per_event)), "host work");
+    }
+  }
+
+ private:
+  const SeedDesign& design_;
+  KernelBackend& backend_;
+  DesignRun& run_;
+  HostStages stages_;
+  uint64_t origin_cycle_ = 0;
+};
+
+namespace {
+
+// One packet's invocation: its input over the bus, the launches, the output back, collected and
+// handed to the host's stages.
+void invoke(SeedHost& host, std::vector<int32_t>& input, std::vector<int32_t>& output,
+            std::vector<KernelLaunch> launches, uint64_t input_events, bool paper_layout,
+            Camera camera, DesignRun& run) {
+  host.input_arrived(input_events);
+  const uint64_t origin = host.origin_cycle();
+  host.backend().transfer_to_device(input.size() * sizeof(int32_t));
+  for (KernelLaunch& l : launches) host.launch(std::move(l));
+  host.backend().finish();
+  host.backend().transfer_from_device(output.size() * sizeof(int32_t));
+  const size_t first = run.device_events.size();
+  collect_device_events(output, paper_layout, camera, run.device_events);
+  host.host_work(first, origin);
+}
+
+// Per packet, the left camera's events, then the right camera's: one invocation each, the very
+// first one initialising (it resets both cameras' memories).
+void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+  std::vector<int32_t> input, output;
+  for (size_t k = 0; k < in.packets(); ++k) {
+    const auto packet = in.packet(k);
+    for (Camera camera : {Camera::left, Camera::right}) {
+      input.clear();
+      for (const Event& e : packet) {
+        if (e.camera != camera) continue;
+        input.insert(input.end(),
+                     {int32_t(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
+      }
+      const size_t events = input.size() / EVENT_STRIDE;
+      output.assign(output_ints(events, in.params), 0);
+      const bool first = k == 0 && camera == Camera::left;
+      const bool last = k + 1 == in.packets();
+      invoke(host, input, output,
+             {task("polarityAggregatorOpenCLBlock",
+                   {buffer_arg(input, "buffer"), int_arg(int32_t(events)),
+                    int_arg(in.deadline_us()), buffer_arg(output, "out"), int_arg(int32_t(camera)),
+                    int_arg(first), int_arg(last)})},
+             events, true, camera, run);
+    }
+  }
+}
+
 void pack3(const Event& e, std::vector<int32_t>& into) {
   into.push_back(int32_t(e.t_us));
   into.push_back(PACK_XY(int32_t(e.x), int32_t(e.y)));
   into.push_back(PACK_PC(int32_t(e.polarity), int32_t(e.camera)));
 }
 
+// Per packet, both cameras' events merged, 3 ints each: one invocation.
+void combined_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+  std::vector<int32_t> input, output;
+  for (size_t k = 0; k < in.packets(); ++k) {
+    const auto packet = in.packet(k);
+    input.clear();
+    for (const Event& e : packet) pack3(e, input);
+    output.assign(output_ints(packet.size(), in.params), 0);
+    invoke(host, input, output,
+           {task("combinedAggregatorOpenCLBlock",
+                 {buffer_arg(input, "buffer"), int_arg(int32_t(packet.size())),
+                  int_arg(in.deadline_us()), buffer_arg(output, "out"), int_arg(k == 0),
+                  int_arg(k + 1 == in.packets())})},
+           packet.size(), false, Camera::left, run);
+  }
+}
+
+// As combined, with the aggregator and the level producer as two kernels on two queues joined
+// by the channel ca2p: the device returns levels.
+void channels_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+  std::vector<int32_t> input, output;
+  for (size_t k = 0; k < in.packets(); ++k) {
+    const auto packet = in.packet(k);
+    input.clear();
+    for (const Event& e : packet) pack3(e, input);
+    output.assign(output_ints(packet.size(), in.params), 0);
+    const int32_t initialize = k == 0, flush = k + 1 == in.packets();
+    invoke(host, input, output,
+           {task("combinedAggregator",
+                 {buffer_arg(input, "buffer"), int_arg(int32_t(packet.size())),
+                  int_arg(in.deadline_us()), int_arg(initialize), int_arg(flush)}),
+            task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)},
+           packet.size(), false, Camera::left, run);
+  }
+}
+
+std::vector<std::byte> int4_bytes(int32_t a, int32_t b, int32_t c, int32_t d) {
+  const int32_t v[4] = {a, b, c, d};
+  std::vector<std::byte> bytes(sizeof v);
+  std::memcpy(bytes.data(), v, sizeof v);
+  return bytes;
+}
+
+// The whole stream through host pipes: one never-ending invocation, one host thread writing
+// events (t, x, y, p | camera << 8) and the end event, the other reading aggregated events
+// until the end packet.
+void hostpipes_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+  KernelBackend& backend = host.backend();
+  backend.bind_stream({"host_in", true, 16, {}, 0});
+  backend.bind_stream({"device_out", false, 16, {}, 0});
+  host.launch(task("polarityAggregatorOpenCLPipe",
+                   {pipe_arg("host_in"), pipe_arg("device_out"), int_arg(in.deadline_us())}));
+  backend.spawn_host([&] {
+    for (const Event& e : in.events) {
+      backend.write_stream_value("host_in",
+                                 int4_bytes(int32_t(e.t_us), int32_t(e.x), int32_t(e.y),
+                                            PACK_PC(int32_t(e.polarity), int32_t(e.camera))));
+      host.input_arrived(1);
+    }
+    backend.write_stream_value("host_in", int4_bytes(END_MARK, END_MARK, END_MARK, END_MARK));
+  });
+  for (;;) {
+    const KernelBackend::StreamValue got = backend.read_stream_value("device_out");
+    int32_t record[AGG_STRIDE];
+    std::memcpy(record, got.bytes.data(), sizeof record);
+    if (record[0] == END_MARK) break;
+    run.device_events.push_back(decode_device_event(record, false, Camera::left));
+    host.host_work(run.device_events.size() - 1, got.origin_cycle);
+  }
+  backend.finish();
+}
+
+const SeedDesign seed_design_table[] = {
+    {Design::simple,
+     "stereo/simple.cl",
+     {"polarityAggregatorOpenCLBlock"},
+     "aggregated",
+     false,
+     1,
+     simple_program},
+    {Design::hostpipes,
+     "stereo/hostpipes.cl",
+     {"polarityAggregatorOpenCLPipe"},
+     "aggregated",
+     true,
+     1,
+     hostpipes_program},
+    {Design::combined,
+     "stereo/combined.cl",
+     {"combinedAggregatorOpenCLBlock"},
+     "aggregated",
+     true,
+     1,
+     combined_program},
+    {Design::channels,
+     "stereo/channels.cl",
+     {"combinedAggregator", "combinedPixelProducer"},
+     "levels",
+     true,
+     2,
+     channels_program},
+};
+
 }  // namespace
 
-// Appends the events of an END_MARK-terminated 4-int buffer; `paper_layout`: (t, x, y, v) with
-// the camera given, else (t, xy, v, camera).
+size_t SeedProgramInput::packets() const {
+  return std::max<size_t>(1, (events.size() + packet_events - 1) / packet_events);
+}
 
-DesignRun run_seed_design(Design design, DesignKernels& kernels, std::span<const Event> events,
+std::span<const Event> SeedProgramInput::packet(size_t k) const {
+  const size_t begin = k * packet_events;
+  return events.subspan(begin, std::min(packet_events, events.size() - begin));
+}
+
+const SeedDesign& seed_design(Design design) {
+  for (const SeedDesign& d : seed_design_table)
+    if (d.design == design) return d;
+  throw std::logic_error(fmt::format("design {} has no definition", design_name(design)));
+}
+
+DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const Event> events,
                           const StereoParams& params, size_t packet_events) {
   check_times_fit(events);
+  const SeedDesign& definition = seed_design(design);
   DesignRun run;
   run.design = design;
-  run.device_stage = design == Design::channels ? "levels" : "aggregated";
-  run.canonical_order = design != Design::simple;
+  run.device_stage = std::string(definition.device_stage);
+  run.canonical_order = definition.canonical_order;
   const auto start = std::chrono::steady_clock::now();
-
-  std::vector<int32_t> input, output;
-  const size_t packets = std::max<size_t>(1, (events.size() + packet_events - 1) / packet_events);
-  auto packet_of = [&](size_t k) {
-    const size_t begin = k * packet_events;
-    return events.subspan(begin, std::min(packet_events, events.size() - begin));
-  };
-  switch (design) {
-    case Design::simple:
-      // Per packet, the left camera's events, then the right camera's: one invocation each.
-      for (size_t k = 0; k < packets; ++k) {
-        const auto packet = packet_of(k);
-        const bool last = k + 1 == packets;
-        for (Camera camera : {Camera::left, Camera::right}) {
-          input.clear();
-          for (const Event& e : packet) {
-            if (e.camera != camera) continue;
-            input.insert(input.end(),
-                         {int32_t(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
-          }
-          output.assign(output_ints(input.size() / EVENT_STRIDE, params), 0);
-          // Only the very first invocation initialises: it resets both cameras' memories.
-          const bool first = k == 0 && camera == Camera::left;
-          kernels.simple_aggregate(input, int(camera), first, last, output);
-          ++run.kernel_invocations;
-          collect_device_events(output, true, camera, run.device_events);
-        }
-      }
-      break;
-    case Design::combined:
-    case Design::channels:
-      for (size_t k = 0; k < packets; ++k) {
-        const auto packet = packet_of(k);
-        input.clear();
-        for (const Event& e : packet) pack3(e, input);
-        output.assign(output_ints(packet.size(), params), 0);
-        if (design == Design::combined) {
-          kernels.combined_aggregate(input, k == 0, k + 1 == packets, output);
-          ++run.kernel_invocations;
-        } else {
-          kernels.channels_run(input, k == 0, k + 1 == packets, output);
-          run.kernel_invocations += 2;
-        }
-        collect_device_events(output, false, Camera::left, run.device_events);
-      }
-      break;
-    case Design::hostpipes:
-      input.clear();
-      for (const Event& e : events)
-        input.insert(input.end(), {int32_t(e.t_us), int32_t(e.x), int32_t(e.y),
-                                   PACK_PC(int32_t(e.polarity), int32_t(e.camera))});
-      output.assign(output_ints(events.size(), params), 0);
-      kernels.hostpipes_stream(input, output);
-      run.kernel_invocations = 1;
-      collect_device_events(output, false, Camera::left, run.device_events);
-      break;
-  }
-
-  // The host's stages: level production (unless the device did it) and disparity.
-  HostStages host(params);
-  for (const PixelEvent& e : run.device_events) {
-    if (design == Design::channels) {
-      host.push_level(e, run.disparities);
-    } else {
-      host.push(e, run.disparities);
-    }
-  }
+  SeedHost host(definition, backend, params, run);
+  const SeedProgramInput input{events, params, packet_events};
+  backend.run_host([&] { definition.host_program(host, input, run); });
+  run.backend = backend.wait();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.counts.input_events = events.size();
   for (const Event& e : events) ++run.counts.input_per_camera[size_t(e.camera)];

@@ -1,20 +1,16 @@
 #pragma once
-// The golden build of a seed design: its entry shim compiled as C++ with the design's
-// compile-time parameters (-D NAME=VALUE), cached by a hash of everything that goes into it,
-// and loaded into the process.
-#include <map>
+// The golden build of a kernel file written through the portability header: the file compiled
+// as C++ by g++ with its compile-time parameters (-D NAME=VALUE), behind one C entry point per
+// kernel (`tf_launch_<kernel>(void** args)`, hls/golden_runtime.hpp), cached by a hash of
+// everything that goes into it, and loaded into the process.
 #include <memory>
-#include <string>
 
+#include "backends/portable_program.hpp"
 #include "support/shared_object.hpp"
 
 namespace threefold {
 
-using KernelDefines = std::map<std::string, std::string>;
-
-// Compiles (or finds in the cache) host/golden/entries/<design>_entry.cpp. Throws with the
-// compiler's messages on failure.
-std::shared_ptr<SharedObject> load_golden_library(const std::string& design,
-                                                  const KernelDefines& defines);
+// Throws with the compiler's messages on failure.
+std::shared_ptr<SharedObject> load_golden_library(const PortableProgram& program);
 
 }  // namespace threefold

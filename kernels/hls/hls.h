@@ -160,7 +160,7 @@ void tf_model_channel_write(__global tf_channel* channel, int4 value);
 #define __constant const
 #define restrict __restrict
 typedef ::threefold::golden::int4 int4;
-#define CHANNEL(T, name, N) static ::threefold::golden::Channel<T> name(#name, N)
+#define CHANNEL(T, name, N) static ::threefold::golden::Channel<T> name(#name, N, true)
 #define CHANNEL_ACCESS
 #define WITH_CHANNELS
 #define READ_CHANNEL(name) name.read()

@@ -1,5 +1,7 @@
 #include "native/native_module.hpp"
 
+#include "native/launch_entry.hpp"
+
 #include <fmt/format.h>
 #include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/IR/Instructions.h>
@@ -49,17 +51,17 @@ void compile_to_shared_object(llvm::Module& module, const std::filesystem::path&
     llvm::WriteBitcodeToFile(module, out);
   }
   const std::string log = stem.string() + ".log";
-  run_build_command("native kernel build",
-                    fmt::format("llc-15 -O2 -relocation-model=pic -filetype=obj '{0}.bc' -o '{0}.o'",
-                                stem.string()),
-                    log);
+  run_build_command(
+      "native kernel build",
+      fmt::format("llc-15 -O2 -relocation-model=pic -filetype=obj '{0}.bc' -o '{0}.o'",
+                  stem.string()),
+      log);
   std::string shim_files;
   for (const auto& shim : shims) shim_files += fmt::format(" '{}'", shim.string());
   run_build_command(
       "native kernel link",
       fmt::format("gcc -O2 -fPIC -fexceptions -shared -Wl,-Bsymbolic{1} '{0}.o' -o '{0}.so' -lm",
-                  stem.string(),
-                  shim_files),
+                  stem.string(), shim_files),
       log);
 }
 
@@ -78,7 +80,8 @@ std::shared_ptr<NativeModule> load_kernel_module(const std::filesystem::path& so
   const auto shim = threefold_source_dir() / "model" / "native" / "channel_shim.c";
   const bool timed = build == NativeBuild::timed;
   const auto data = model_data_dir();
-  std::string text = read_text_file(source) + read_text_file(shim);
+  // The salt names what the build adds beyond the sources (the launch entries).
+  std::string text = read_text_file(source) + read_text_file(shim) + "tf_launch entries";
   if (timed)
     for (const char* file : {"stratixv_costs.json", "device_5SGXEA7N2F45C2.json"})
       text += read_text_file(data / file);
@@ -95,6 +98,7 @@ std::shared_ptr<NativeModule> load_kernel_module(const std::filesystem::path& so
           estimate_module(source.stem().string(), *ir.module, costs, device);
       instrument_for_timing(*ir.module, estimate);
     }
+    add_launch_entries(*ir.module);
     retarget_to_host(*ir.module);
     compile_to_shared_object(*ir.module, stem, {shim});
   });

@@ -1,9 +1,9 @@
 #include "native/sdk_native_build.hpp"
 
 #include <fmt/format.h>
+#include <llvm/Analysis/ValueTracking.h>
 #include <llvm/Bitcode/BitcodeReader.h>
 #include <llvm/Demangle/Demangle.h>
-#include <llvm/Analysis/ValueTracking.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/Instructions.h>
@@ -20,6 +20,7 @@
 #include "frontend/debug_location.hpp"
 #include "frontend/kernel_ir.hpp"
 #include "frontend/sdk_hls.hpp"
+#include "native/launch_entry.hpp"
 #include "native/native_module.hpp"
 #include "support/content_hash.hpp"
 #include "support/source_paths.hpp"
@@ -37,19 +38,21 @@ struct WorkItemFunction {
   int query;
 };
 constexpr WorkItemFunction work_item_functions[] = {
-    {"_Z13get_global_idj", 0},  {"_Z12get_local_idj", 1},   {"_Z12get_group_idj", 2},
-    {"_Z15get_global_sizej", 3}, {"_Z14get_local_sizej", 4}, {"_Z14get_num_groupsj", 5},
-    {"_Z17get_global_offsetj", 6}, {"_Z12get_work_dimv", 7},  {"__tf_compute_id", compute_id_query},
+    {"_Z13get_global_idj", 0},
+    {"_Z12get_local_idj", 1},
+    {"_Z12get_group_idj", 2},
+    {"_Z15get_global_sizej", 3},
+    {"_Z14get_local_sizej", 4},
+    {"_Z14get_num_groupsj", 5},
+    {"_Z17get_global_offsetj", 6},
+    {"_Z12get_work_dimv", 7},
+    {"__tf_compute_id", compute_id_query},
 };
 constexpr const char* barrier_functions[] = {"_Z7barrierj", "_Z18work_group_barrierj",
                                              "_Z18work_group_barrierj12memory_scope"};
 constexpr const char* fence_functions[] = {"_Z9mem_fencej", "_Z14read_mem_fencej",
                                            "_Z15write_mem_fencej"};
 constexpr const char* channel_prefix = "tf_channel.";
-
-bool is_kernel(const llvm::Function& f) {
-  return !f.isDeclaration() && f.getCallingConv() == llvm::CallingConv::SPIR_KERNEL;
-}
 
 // Bodies for the work-item functions and barriers: calls into the shim. Defined before the
 // built-ins are linked, so PoCL's own versions (which read PoCL's context) are never pulled in.
@@ -114,8 +117,8 @@ void link_builtins(llvm::Module& module) {
                                          builtins_library, buffer.getError().message()));
   auto library = llvm::parseBitcodeFile(buffer.get()->getMemBufferRef(), module.getContext());
   if (!library)
-    throw std::runtime_error(fmt::format("{}: {}", builtins_library,
-                                         llvm::toString(library.takeError())));
+    throw std::runtime_error(
+        fmt::format("{}: {}", builtins_library, llvm::toString(library.takeError())));
   (*library)->setDataLayout(module.getDataLayout());
   (*library)->setTargetTriple(module.getTargetTriple());
   if (llvm::Linker::linkModules(module, std::move(*library), llvm::Linker::LinkOnlyNeeded))
@@ -136,29 +139,6 @@ void check_resolved(const llvm::Module& module) {
     throw std::runtime_error(fmt::format(
         "{}: OpenCL built-in{} not available to the native builds yet: {}",
         module.getSourceFileName(), missing.size() == 1 ? "" : "s", fmt::join(missing, ", ")));
-}
-
-// `void tf_launch.F(ptr args)`: loads each parameter from args[i] and calls F.
-void add_launch_entry(llvm::Function& kernel, const std::string& symbol) {
-  llvm::Module& module = *kernel.getParent();
-  llvm::LLVMContext& context = module.getContext();
-  auto* pointer = llvm::PointerType::get(context, 0);
-  auto* entry = llvm::Function::Create(
-      llvm::FunctionType::get(llvm::Type::getVoidTy(context), {pointer}, false),
-      llvm::GlobalValue::ExternalLinkage, symbol, module);
-  llvm::IRBuilder<> b(llvm::BasicBlock::Create(context, "entry", entry));
-  std::vector<llvm::Value*> args;
-  for (llvm::Argument& param : kernel.args()) {
-    llvm::Value* slot = b.CreateLoad(
-        pointer, b.CreateConstGEP1_64(pointer, entry->getArg(0), param.getArgNo()));
-    if (param.hasByValAttr())
-      args.push_back(b.CreateAddrSpaceCast(slot, param.getType()));
-    else
-      args.push_back(b.CreateLoad(param.getType(), slot));
-  }
-  llvm::CallInst* call = b.CreateCall(kernel.getFunctionType(), &kernel, args);
-  call->setCallingConv(kernel.getCallingConv());
-  b.CreateRetVoid();
 }
 
 // A call before each load and store whose address derives from one of the kernel's __global
@@ -190,15 +170,15 @@ std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
       if (objects.size() != 1) continue;
       auto* param = llvm::dyn_cast<llvm::Argument>(const_cast<llvm::Value*>(objects.front()));
       if (!param || param->getParent() != &f) continue;
-      llvm::Type* type = store ? llvm::cast<llvm::StoreInst>(inst)->getValueOperand()->getType()
-                               : inst->getType();
+      llvm::Type* type =
+          store ? llvm::cast<llvm::StoreInst>(inst)->getValueOperand()->getType() : inst->getType();
       const int site = int(sites.size());
-      sites.push_back({f.getName().str(), param->getName().str(),
-                       location_of(inst->getDebugLoc()), store});
+      sites.push_back(
+          {f.getName().str(), param->getName().str(), location_of(inst->getDebugLoc()), store});
       llvm::IRBuilder<> b(inst);
-      b.CreateCall(check, {param, pointer,
-                           llvm::ConstantInt::get(i64, layout.getTypeStoreSize(type)),
-                           llvm::ConstantInt::get(i32, uint64_t(site))});
+      b.CreateCall(check,
+                   {param, pointer, llvm::ConstantInt::get(i64, layout.getTypeStoreSize(type)),
+                    llvm::ConstantInt::get(i32, uint64_t(site))});
     }
   }
   return sites;
@@ -254,8 +234,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   if (build != SdkBuild::golden) prepare_for_hls(m);
 
   std::optional<DesignEstimate> estimate;
-  if (build == SdkBuild::timed)
-    estimate = estimate_sdk_module(source.file.stem().string(), module);
+  if (build == SdkBuild::timed) estimate = estimate_sdk_module(source.file.stem().string(), module);
   native.sites = lower_channel_ops_to_runtime(module, m.program);
   if (llvm::Function* runtime = module.getFunction(runtime_channel_fn))
     runtime->setName("tf_sdk_channel");
@@ -274,7 +253,8 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
     if (!is_kernel(f)) continue;
     const std::string name = f.getName().str();
     SdkEntry entry{name, name, 0, "tf_launch." + name};
-    if (const size_t dot = name.rfind(".cu"); dot != std::string::npos && build != SdkBuild::golden) {
+    if (const size_t dot = name.rfind(".cu");
+        dot != std::string::npos && build != SdkBuild::golden) {
       entry.kernel = name.substr(0, dot);
       entry.compute_unit = std::stoi(name.substr(dot + 3));
     }
@@ -292,9 +272,9 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   run_pass_pipeline(module, "default<O2>");
 
   const auto shim = threefold_source_dir() / "model" / "native" / "sdk_shim.c";
-  const std::string key = fmt::format(
-      "sdk-{}-{}-{:016x}", source.file.stem().string(), sdk_build_name(build),
-      content_hash(printed(module), content_hash(read_text_file(shim))));
+  const std::string key =
+      fmt::format("sdk-{}-{}-{:016x}", source.file.stem().string(), sdk_build_name(build),
+                  content_hash(printed(module), content_hash(read_text_file(shim))));
   native.object = SharedObject::load_or_build("sdk", key, [&](const std::filesystem::path& stem) {
     compile_to_shared_object(module, stem, {shim});
   });

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "backends/design_kernels.hpp"
+#include "designs/design_config.hpp"
 #include "stereo/software_pipeline.hpp"
 
 namespace threefold::cosim {

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "backends/design_kernels.hpp"
+#include "designs/design_config.hpp"
 
 namespace threefold::cosim {
 

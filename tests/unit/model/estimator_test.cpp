@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "backends/design_kernels.hpp"
+#include "designs/design_config.hpp"
 #include "estimator/design_estimate.hpp"
 #include "support/test_files.hpp"
 

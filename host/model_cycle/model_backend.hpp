@@ -1,15 +1,15 @@
 #pragma once
-// The model build of the seed designs: their timed kernels in the cycle model, and their host
-// program modelled around them (DESIGN 4.2): per packet, the input over PCIe, the launches, the
-// kernels in time, the output buffer back over PCIe, then the host's own work on what came back
-// (level production and disparity, at the board profile's cost per event). Host pipes stream
-// word by word from one host thread while another drains the output pipe.
+// The cycle model behind the launch seam for kernel files written through the portability header
+// (the seed designs): the timed kernels in CycleSim, and the host program run as a simulated host
+// (DESIGN 4.2): buffer transfers over PCIe and kernel launches at the board profile's cost, host
+// pipes word by word, and the host's own work where the program reports it (HostClock).
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "backends/design_kernels.hpp"
+#include "backends/kernel_backend.hpp"
+#include "backends/portable_program.hpp"
 #include "model_cycle/timing_report.hpp"
 
 namespace threefold::model {
@@ -23,15 +23,14 @@ struct ModelOptions {
   double timeline_bin_us = 1000;
 };
 
-class ModelKernels;
-std::unique_ptr<ModelKernels> make_model_kernels(Design design, const KernelConfig& config,
-                                                 const ModelOptions& options);
-
-class ModelKernels : public DesignKernels {
+class ModelBackend : public KernelBackend {
  public:
   // After the run: the report (input_events: the stream's size) and, if asked, the waveform.
   virtual TimingReport report(uint64_t input_events) const = 0;
   virtual void write_waves(const std::filesystem::path& path) const = 0;
 };
+
+std::unique_ptr<ModelBackend> make_model_backend(const PortableProgram& program,
+                                                 const ModelOptions& options);
 
 }  // namespace threefold::model
