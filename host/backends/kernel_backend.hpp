@@ -85,6 +85,10 @@ class KernelBackend {
 
   // clFinish on every queue: the launches so far have ended; the program goes on.
   virtual void finish() { throw_unsupported("finish between launches"); }
+  // Launches after this start only once every launch before it has ended (clFinish between two
+  // enqueues: a testbench's `wait: true`). Unlike finish() the host looks at nothing here, so a
+  // build that runs the whole program at wait() may keep the order without stopping.
+  virtual void barrier() { finish(); }
   // clEnqueueWrite/ReadBuffer of `bytes`: host memory is shared with the native builds, so only
   // a build that times the bus (the cycle model: PCIe) does anything.
   virtual void transfer_to_device(uint64_t /*bytes*/) {}

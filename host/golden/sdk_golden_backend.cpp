@@ -33,7 +33,8 @@ struct PreparedLaunch {
 class SdkThreadBackend final : public KernelBackend {
  public:
   SdkThreadBackend(const model::SdkSource& source, bool ir, std::chrono::milliseconds timeout)
-      : native_(model::build_sdk_native(source, ir ? model::SdkBuild::ir : model::SdkBuild::golden)),
+      : native_(
+            model::build_sdk_native(source, ir ? model::SdkBuild::ir : model::SdkBuild::golden)),
         ir_(ir),
         timeout_(timeout) {
     native_.bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
@@ -89,41 +90,29 @@ class SdkThreadBackend final : public KernelBackend {
       const model::SdkEntry* entry = entries[size_t(unit / units)];
       auto prepared = std::make_unique<PreparedLaunch>();
       prepared->entry = entry;
-      prepared->name = units > 1 ? fmt::format("{}[{}]", launch.kernel, unit)
-                                 : display_name(entry->function);
+      prepared->name =
+          units > 1 ? fmt::format("{}[{}]", launch.kernel, unit) : display_name(entry->function);
       set_compute_id(*kernel, units > 1 ? unit : 0, prepared->compute_id);
       prepared->range = launch.range;
       prepared->args = std::make_unique<NativeArguments>(
           launch.args, [this](const std::string& pipe) { return stream_address(pipe, 0); });
       invocations.push_back(std::move(prepared));
     }
-    queues_[launch.queue].push_back(std::move(invocations));
+    phases_.back()[launch.queue].push_back(std::move(invocations));
   }
+
+  void barrier() override { phases_.emplace_back(); }
 
   BackendResult wait() override {
     for (const model::KernelInfo& k : native_.program.kernels)
       if (k.autorun) start_autorun(k);
-    // A queue with one launch: each of its compute units on a thread of its own (they may talk
-    // through channels). A queue of several launches runs them in order on one thread.
-    for (auto& [queue, launches] : queues_) {
-      if (launches.size() == 1) {
-        for (const auto& l : launches.front())
-          runtime_.launch(l->name, [this, l = l.get()] { run(*l); });
-        continue;
-      }
-      std::vector<std::string> names;
-      for (const auto& invocations : launches) {
-        if (invocations.size() > 1)
-          throw std::invalid_argument(fmt::format(
-              "queue {}: a launch of {} compute units among other launches on the same queue "
-              "(not supported yet: give it a queue of its own)",
-              queue, invocations.size()));
-        names.push_back(invocations.front()->name);
-      }
-      runtime_.launch(fmt::format("{}", fmt::join(names, ", ")), [this, &launches = launches] {
-        for (const auto& invocations : launches) run(*invocations.front());
-      });
+    // The launches between two barriers run together; the host waits for them (the autorun
+    // kernels keep waiting on their channels) before the next ones start.
+    for (size_t phase = 0; phase + 1 < phases_.size(); ++phase) {
+      start_launches(phases_[phase]);
+      runtime_.settle(timeout_);
     }
+    start_launches(phases_.back());
     runtime_.wait(timeout_);
     BackendResult result;
     for (const HostStream& drain : drains_) {
@@ -144,12 +133,38 @@ class SdkThreadBackend final : public KernelBackend {
 
  private:
   using Entry = void(void**);
+  // Per queue, its launches in order, each as its invocations (one per compute unit).
+  using Queues = std::map<int, std::vector<std::vector<std::unique_ptr<PreparedLaunch>>>>;
+
+  // A queue with one launch: each of its compute units on a thread of its own (they may talk
+  // through channels). A queue of several launches runs them in order on one thread.
+  void start_launches(Queues& queues) {
+    for (auto& [queue, launches] : queues) {
+      if (launches.size() == 1) {
+        for (const auto& l : launches.front())
+          runtime_.launch(l->name, [this, l = l.get()] { run(*l); });
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& invocations : launches) {
+        if (invocations.size() > 1)
+          throw std::invalid_argument(fmt::format(
+              "queue {}: a launch of {} compute units among other launches on the same queue "
+              "(not supported yet: give it a queue of its own)",
+              queue, invocations.size()));
+        names.push_back(invocations.front()->name);
+      }
+      runtime_.launch(fmt::format("{}", fmt::join(names, ", ")), [this, &launches = launches] {
+        for (const auto& invocations : launches) run(*invocations.front());
+      });
+    }
+  }
 
   static std::string display_name(const std::string& function) {
     const size_t dot = function.rfind(".cu");
-    return dot == std::string::npos ? function
-                                    : fmt::format("{}[{}]", function.substr(0, dot),
-                                                  function.substr(dot + 3));
+    return dot == std::string::npos
+               ? function
+               : fmt::format("{}[{}]", function.substr(0, dot), function.substr(dot + 3));
   }
 
   static void set_compute_id(const model::KernelInfo& kernel, int unit, int* id) {
@@ -163,8 +178,7 @@ class SdkThreadBackend final : public KernelBackend {
     auto* entry = native_.object->function<Entry>(l.entry->launch_symbol.c_str());
     void** args = l.args->pointers();
     if (l.range)
-      runtime::run_work_items(*l.range, {native_.uses_barriers, 256 * 1024},
-                              [&] { entry(args); });
+      runtime::run_work_items(*l.range, {native_.uses_barriers, 256 * 1024}, [&] { entry(args); });
     else
       runtime::run_single_work_item([&] { entry(args); });
   }
@@ -213,8 +227,7 @@ class SdkThreadBackend final : public KernelBackend {
   bool ir_;
   std::chrono::milliseconds timeout_;
   runtime::ThreadRuntime runtime_;
-  // Per queue, its launches in order, each as its invocations (one per compute unit).
-  std::map<int, std::vector<std::vector<std::unique_ptr<PreparedLaunch>>>> queues_;
+  std::vector<Queues> phases_ = std::vector<Queues>(1);  // the launches between barriers
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::vector<HostStream> drains_;
 };

@@ -78,8 +78,10 @@ class SdkModelBackend final : public KernelBackend {
       throw std::invalid_argument(fmt::format(
           "{}: an NDRange kernel with num_compute_units on the cycle model (not supported yet)",
           launch.kernel));
-    queues_[launch.queue].push_back(std::move(invocations));
+    phases_.back()[launch.queue].push_back(std::move(invocations));
   }
+
+  void barrier() override { phases_.emplace_back(); }
 
   BackendResult wait() override {
     model::CycleSimOptions sim_options;
@@ -90,8 +92,8 @@ class SdkModelBackend final : public KernelBackend {
     std::vector<model::ChannelSite> sites;
     for (const model::RuntimeSite& s : native_->sites)
       sites.push_back({s.function, s.channel,
-                       s.operation.find("read") != std::string::npos ? "read" : "write",
-                       s.location, s.argument});
+                       s.operation.find("read") != std::string::npos ? "read" : "write", s.location,
+                       s.argument});
     sim.attach_sdk(native_->object, sites, model::display_kernel_name);
     native_->bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
     native_->bind_bounds_check(tf_rt_bounds_check);
@@ -99,8 +101,7 @@ class SdkModelBackend final : public KernelBackend {
     for (const model::SdkAccessSite& s : native_->access_sites)
       access_sites.push_back({s.kernel, s.parameter, s.location, s.store});
     runtime::set_access_sites(std::move(access_sites));
-    cycles_counter =
-        static_cast<uint64_t*>(native_->object->symbol(model::cycles_counter_symbol));
+    cycles_counter = static_cast<uint64_t*>(native_->object->symbol(model::cycles_counter_symbol));
     for (const model::KernelTiming& k : model::read_timing_table(*native_->object).kernels)
       latency_[k.name] = k.straight_line_latency_cycles;
     for (const model::ChannelInfo& c : native_->program.channels) {
@@ -110,8 +111,8 @@ class SdkModelBackend final : public KernelBackend {
                             c.depth > 0 ? c.depth : 1);
     }
     for (const HostStream& s : streams_)
-      if (!io_channel(s.name)) sim.declare_host_pipe(pipe_token(s.name), s.name, host_pipe_depth,
-                                                     s.host_writes);
+      if (!io_channel(s.name))
+        sim.declare_host_pipe(pipe_token(s.name), s.name, host_pipe_depth, s.host_writes);
 
     BackendResult result;
     sim.run([&] {
@@ -142,17 +143,11 @@ class SdkModelBackend final : public KernelBackend {
           });
         }
       }
-      for (auto& [queue, launches] : queues_)
-        sim.spawn_host([this, &sim, &launches = launches] {
-          for (auto& invocations : launches) {
-            for (auto& inv : invocations)
-              sim.launch(inv->name, [this, inv = inv.get()] { run(*inv); }, sim.now_cycles());
-            for (auto& inv : invocations) sim.wait_kernel(inv->name);
-          }
-        });
+      start_phase(sim, 0);
     });
     cycles_counter = nullptr;
-    for (const model::ChannelStats& c : sim.channel_stats()) result.channel_max_fill[c.name] = c.max_fill;
+    for (const model::ChannelStats& c : sim.channel_stats())
+      result.channel_max_fill[c.name] = c.max_fill;
     result.warnings = sim.leftover_warnings();
     result.cycles = sim.cycles_since_start();
     result.clock_mhz = sim.clock_mhz();
@@ -160,6 +155,28 @@ class SdkModelBackend final : public KernelBackend {
   }
 
  private:
+  // Per queue, its launches in order, each as its invocations (one per compute unit).
+  using Queues = std::map<int, std::vector<std::vector<std::unique_ptr<Invocation>>>>;
+
+  // The queues of one phase (the launches between two barriers) as host threads side by side;
+  // the one that drains last starts the next phase, on the cycle its last kernel ended.
+  void start_phase(model::CycleSim& sim, size_t index) {
+    if (index >= phases_.size()) return;
+    Queues& phase = phases_[index];
+    if (phase.empty()) return start_phase(sim, index + 1);
+    auto remaining = std::make_shared<size_t>(phase.size());
+    for (auto& [queue, launches] : phase)
+      sim.spawn_host([this, &sim, &launches = launches, remaining, index] {
+        for (auto& invocations : launches) {
+          for (auto& inv : invocations)
+            sim.launch(
+                inv->name, [this, inv = inv.get()] { run(*inv); }, sim.now_cycles());
+          for (auto& inv : invocations) sim.wait_kernel(inv->name);
+        }
+        if (--*remaining == 0) start_phase(sim, index + 1);
+      });
+  }
+
   void run(Invocation& inv) {
     auto* entry = native_->object->function<void(void**)>(inv.entry->launch_symbol.c_str());
     void** args = inv.args->pointers();
@@ -204,7 +221,7 @@ class SdkModelBackend final : public KernelBackend {
   std::shared_ptr<const model::SdkNative> native_;
   SdkModelOptions options_;
   std::vector<HostStream> streams_;
-  std::map<int, std::vector<std::vector<std::unique_ptr<Invocation>>>> queues_;
+  std::vector<Queues> phases_ = std::vector<Queues>(1);  // the launches between barriers
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::map<std::string, int> latency_;
 };

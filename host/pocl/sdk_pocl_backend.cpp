@@ -46,6 +46,7 @@ struct Invocation {
   const model::KernelInfo* kernel = nullptr;
   bool autorun = false;
   int queue = 0;               // the testbench's queue (launches)
+  int phase = 0;               // launches of a later phase wait for every earlier one (barrier)
   int spinning = 1;            // work-groups that may wait on rings at the same time
   bool known_contexts = true;  // false: an NDRange, whose running work-groups PoCL does not say
   KernelLaunch launch;
@@ -169,6 +170,7 @@ class SdkPoclBackend final : public KernelBackend {
     invocation.name = launch.kernel;
     invocation.kernel = kernel;
     invocation.queue = launch.queue;
+    invocation.phase = phase_;
     invocation.launch = launch;
     const PoclKernelUse& use = facts_.kernels[launch.kernel];
     if (launch.range) {
@@ -190,6 +192,9 @@ class SdkPoclBackend final : public KernelBackend {
     }
     pending_.push_back(std::move(invocation));
   }
+
+  // The device keeps the order: a later launch's wait list holds every earlier phase's events.
+  void barrier() override { ++phase_; }
 
   BackendResult wait() override {
     run_ = std::make_unique<Run>();
@@ -224,7 +229,7 @@ class SdkPoclBackend final : public KernelBackend {
       invocation.spinning = k.total_compute_units();
       invocation.object = make_kernel(pocl_autorun_wrapper(k.name));
       run.autorun_queues.push_back(device.make_queue());
-      enqueue_units(run.autorun_queues.back().get(), invocation);
+      enqueue_units(run.autorun_queues.back().get(), invocation, {});
       run.invocations.push_back(std::move(invocation));
     }
     for (Invocation& pending : pending_) {
@@ -233,10 +238,14 @@ class SdkPoclBackend final : public KernelBackend {
       set_arguments(device, invocation);
       auto [queue, fresh] = run.queues.try_emplace(invocation.queue);
       if (fresh) queue->second = device.make_queue();
+      std::vector<cl_event> after;
+      for (const Invocation& earlier : run.invocations)
+        if (!earlier.autorun && earlier.phase < invocation.phase)
+          after.push_back(earlier.event.get());
       if (invocation.launch.range)
-        enqueue_range(queue->second.get(), invocation);
+        enqueue_range(queue->second.get(), invocation, after);
       else
-        enqueue_units(queue->second.get(), invocation);
+        enqueue_units(queue->second.get(), invocation, after);
     }
     pending_.clear();
     queue_count_ = int(run.queues.size() + run.autorun_queues.size());
@@ -421,21 +430,24 @@ class SdkPoclBackend final : public KernelBackend {
   }
 
   // A single-work-item kernel: one work-group of one work-item per compute unit.
-  static void enqueue_units(cl_command_queue queue, Invocation& invocation) {
+  static void enqueue_units(cl_command_queue queue, Invocation& invocation,
+                            const std::vector<cl_event>& after) {
     const model::KernelInfo& k = *invocation.kernel;
     const size_t global[3] = {size_t(k.compute_units[0]), size_t(k.compute_units[1]),
                               size_t(k.compute_units[2])};
     const size_t local[3] = {1, 1, 1};
     const cl_uint dims = global[2] > 1 ? 3 : global[1] > 1 ? 2 : 1;
     cl_event event = nullptr;
-    cl_check(clEnqueueNDRangeKernel(queue, invocation.object.get(), dims, nullptr, global, local, 0,
-                                    nullptr, &event),
+    cl_check(clEnqueueNDRangeKernel(queue, invocation.object.get(), dims, nullptr, global, local,
+                                    cl_uint(after.size()), after.empty() ? nullptr : after.data(),
+                                    &event),
              "clEnqueueNDRangeKernel");
     invocation.event = ClEvent(event);
     cl_check(clFlush(queue), "clFlush");
   }
 
-  static void enqueue_range(cl_command_queue queue, Invocation& invocation) {
+  static void enqueue_range(cl_command_queue queue, Invocation& invocation,
+                            const std::vector<cl_event>& after) {
     const runtime::NdRange& range = *invocation.launch.range;
     size_t offset[3], global[3], local[3];
     for (int d = 0; d < 3; ++d) {
@@ -445,7 +457,8 @@ class SdkPoclBackend final : public KernelBackend {
     }
     cl_event event = nullptr;
     cl_check(clEnqueueNDRangeKernel(queue, invocation.object.get(), range.dimensions, offset,
-                                    global, local, 0, nullptr, &event),
+                                    global, local, cl_uint(after.size()),
+                                    after.empty() ? nullptr : after.data(), &event),
              "clEnqueueNDRangeKernel");
     invocation.event = ClEvent(event);
   }
@@ -648,6 +661,7 @@ class SdkPoclBackend final : public KernelBackend {
   std::map<std::byte*, size_t> buffer_bytes_;
   std::vector<std::string> late_warnings_;
   std::unique_ptr<Run> run_;
+  int phase_ = 0;  // barriers so far
   bool stopped_ = false;
   bool abandon_ = false;
   int queue_count_ = 0;

@@ -261,20 +261,24 @@ void ThreadRuntime::notify_host_if_settled() {
   if (settled_locked()) host_cv_.notify_all();
 }
 
-void ThreadRuntime::wait() { wait_until(std::nullopt, {}); }
+void ThreadRuntime::wait() { wait_until(std::nullopt, {}, false); }
 
 void ThreadRuntime::wait(std::chrono::milliseconds limit) {
-  wait_until(std::chrono::steady_clock::now() + limit, limit);
+  wait_until(std::chrono::steady_clock::now() + limit, limit, false);
+}
+
+void ThreadRuntime::settle(std::chrono::milliseconds limit) {
+  wait_until(std::chrono::steady_clock::now() + limit, limit, true);
 }
 
 void ThreadRuntime::wait_until(std::optional<std::chrono::steady_clock::time_point> deadline,
-                               std::chrono::milliseconds limit) {
+                               std::chrono::milliseconds limit, bool keep_running) {
   std::unique_lock lock(mutex_);
   if (waited_) throw std::logic_error("ThreadRuntime::wait called twice");
-  waited_ = true;
   const auto settled = [this] { return settled_locked(); };
   if (deadline) {
     if (!host_cv_.wait_until(lock, *deadline, settled)) {
+      waited_ = true;
       // Not joined: a kernel spinning without channel calls would never let go (see header).
       const std::string message = timeout_message(limit);
       stop_locked();
@@ -286,6 +290,8 @@ void ThreadRuntime::wait_until(std::optional<std::chrono::steady_clock::time_poi
   const std::exception_ptr failure = failure_;
   std::string deadlock;
   if (!failure && unfinished_ > 0) deadlock = deadlock_message();  // before stopping changes it
+  if (keep_running && !failure && deadlock.empty()) return;        // the autorun threads wait on
+  waited_ = true;
   stop_locked();
   lock.unlock();
   join_all();

@@ -109,6 +109,9 @@ class ThreadRuntime {
   // Ends the run as described above; call once, from the host thread.
   void wait();
   void wait(std::chrono::milliseconds limit);
+  // As wait(), but a normal end leaves the autorun threads waiting and the runtime open for
+  // more launches (the host waits between launches); deadlock, timeout and failures end the run.
+  void settle(std::chrono::milliseconds limit);
 
   // Channels with data left, in declaration order: "channel x: 3 values left".
   std::vector<std::string> leftover_warnings() const;
@@ -125,7 +128,7 @@ class ThreadRuntime {
   void start(std::string kernel_name, std::function<void()> body, bool autorun);
   void thread_main(Thread& self, const std::function<void()>& body);
   void wait_until(std::optional<std::chrono::steady_clock::time_point> deadline,
-                  std::chrono::milliseconds limit);
+                  std::chrono::milliseconds limit, bool keep_running);
   void stop_locked();
   void join_all();
   bool settled_locked() const;

@@ -72,11 +72,12 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
     const uint64_t available = bytes.size() / uint64_t(value_bytes);
     const uint64_t count = binding.count.value_or(available);
     if (count > available)
-      throw TestbenchError(fmt::format("{}: {} values of {} bytes do not fit buffer '{}' ({} bytes)",
-                                       binding.place.str(), count, value_bytes, binding.buffer,
-                                       bytes.size()));
+      throw TestbenchError(
+          fmt::format("{}: {} values of {} bytes do not fit buffer '{}' ({} bytes)",
+                      binding.place.str(), count, value_bytes, binding.buffer, bytes.size()));
     if (binding.host_writes)
-      stream.input.assign(bytes.begin(), bytes.begin() + std::ptrdiff_t(count * uint64_t(value_bytes)));
+      stream.input.assign(bytes.begin(),
+                          bytes.begin() + std::ptrdiff_t(count * uint64_t(value_bytes)));
     stream.count = count;
     expected_bytes[binding.name] = count * uint64_t(value_bytes);
     backend.bind_stream(stream);
@@ -84,8 +85,8 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
   for (const StreamBinding& pipe : testbench.host_pipes) {
     const model::KernelParam* param = pipe_param(program, pipe.name);
     if (!param)
-      throw TestbenchError(fmt::format("{}: no kernel has a host pipe '{}'", pipe.place.str(),
-                                       pipe.name));
+      throw TestbenchError(
+          fmt::format("{}: no kernel has a host pipe '{}'", pipe.place.str(), pipe.name));
     bind(pipe, int(param->pointee_bytes));
   }
   for (const StreamBinding& io : testbench.io_channels) {
@@ -93,8 +94,7 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
     for (const model::ChannelInfo& c : program.channels)
       if (c.io == io.name) channel = &c;
     if (!channel)
-      throw TestbenchError(
-          fmt::format("{}: no channel has io(\"{}\")", io.place.str(), io.name));
+      throw TestbenchError(fmt::format("{}: no channel has io(\"{}\")", io.place.str(), io.name));
     bind(io, int(channel->payload_bytes));
   }
 
@@ -122,9 +122,10 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
           arg.kind = KernelArg::Kind::value;
           const auto type = ElementType::parse(value_type_spelling(param.type));
           if (!type)
-            throw TestbenchError(fmt::format("{}: parameter '{}' has type {}, which a testbench "
-                                             "cannot give a value yet",
-                                             value.place.str(), param.name, param.type));
+            throw TestbenchError(
+                fmt::format("{}: parameter '{}' has type {}, which a testbench "
+                            "cannot give a value yet",
+                            value.place.str(), param.name, param.type));
           arg.value = encode_value(*type, value.values, value.place);
           break;
         }
@@ -140,6 +141,7 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
       launch.args.push_back(std::move(arg));
     }
     backend.launch(launch);
+    if (spec.wait) backend.barrier();
   }
   run.result = backend.wait();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -152,10 +154,10 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
     std::copy(got.begin(), got.begin() + std::ptrdiff_t(std::min(got.size(), into.size())),
               into.begin());
     if (got.size() < expected_bytes[binding.name])
-      run.result.warnings.push_back(fmt::format(
-          "{}: '{}' delivered {} of the {} bytes the host reads into buffer '{}'",
-          binding.place.str(), binding.name, got.size(), expected_bytes[binding.name],
-          binding.buffer));
+      run.result.warnings.push_back(
+          fmt::format("{}: '{}' delivered {} of the {} bytes the host reads into buffer '{}'",
+                      binding.place.str(), binding.name, got.size(), expected_bytes[binding.name],
+                      binding.buffer));
   };
   for (const StreamBinding& pipe : testbench.host_pipes) collect(pipe);
   for (const StreamBinding& io : testbench.io_channels) collect(io);

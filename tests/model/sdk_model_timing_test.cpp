@@ -1,7 +1,8 @@
 // The cycle model's timing of users' kernels, where the arithmetic predicts it exactly
 // (README, "Users' kernels on every build"): a `#pragma ii 2` loop takes 2 cycles per iteration;
 // an NDRange kernel's work-items enter its pipeline one per cycle and its latency is paid once
-// per barrier per work-group and once at the end.
+// per barrier per work-group and once at the end; the host's wait between two launches puts the
+// second after the first.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -62,10 +63,11 @@ TEST(SdkModelTiming, IiTwoLoopTakesTwoCyclesPerIteration) {
 }
 
 TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
-  const auto native = model::build_sdk_native({kernel("local_barrier.cl"), {}, {}},
-                                              model::SdkBuild::timed);
-  const int latency =
-      model::read_timing_table(*native.object).kernel("reverse_groups").straight_line_latency_cycles;
+  const auto native =
+      model::build_sdk_native({kernel("local_barrier.cl"), {}, {}}, model::SdkBuild::timed);
+  const int latency = model::read_timing_table(*native.object)
+                          .kernel("reverse_groups")
+                          .straight_line_latency_cycles;
   ASSERT_GT(latency, 0);
   // global work-items + (work-groups + 1) pipeline drains: one per group at its barrier, one at
   // the end of the range.
@@ -73,6 +75,29 @@ TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
     EXPECT_EQ(model_cycles(local_barrier(global, local)),
               uint64_t(global + (global / local + 1) * latency))
         << global << "/" << local;
+}
+
+// The two kernels of wait_between_launches.cl on two queues, with or without the host's wait
+// between them, or one of them alone.
+std::string two_launches(const std::string& launches) {
+  return fmt::format(R"(kernel: {}
+buffers:
+  data: {{type: int, count: 256}}
+  out:  {{type: int, count: 1}}
+launches:
+{})",
+                     kernel("wait_between_launches.cl"), launches);
+}
+
+TEST(SdkModelTiming, WaitBetweenLaunchesRunsThemOneAfterTheOther) {
+  const std::string fill = "  - {kernel: fill, args: {data: data, n: 256}, queue: 0";
+  const std::string total = "  - {kernel: total, args: {data: data, n: 256, out: out}, queue: 1}\n";
+  const uint64_t fill_alone = model_cycles(two_launches(fill + "}\n"));
+  const uint64_t total_alone = model_cycles(two_launches(total));
+  const uint64_t side_by_side = model_cycles(two_launches(fill + "}\n" + total));
+  const uint64_t waited = model_cycles(two_launches(fill + ", wait: true}\n" + total));
+  EXPECT_EQ(waited, fill_alone + total_alone);
+  EXPECT_EQ(side_by_side, std::max(fill_alone, total_alone));
 }
 
 }  // namespace
