@@ -28,6 +28,10 @@ struct PreparedLaunch {
   int compute_id[3] = {0, 0, 0};
   std::unique_ptr<NativeArguments> args;
   std::optional<runtime::NdRange> range;
+  // NDRange: this invocation's share of the work-groups (a compute unit's), and for golden,
+  // whose one invocation runs every unit's share, the kernel whose compute id each group gets.
+  uint64_t first_group = 0, group_stride = 1;
+  const model::KernelInfo* compute_ids_of = nullptr;
 };
 
 class SdkThreadBackend final : public KernelBackend {
@@ -94,6 +98,14 @@ class SdkThreadBackend final : public KernelBackend {
           units > 1 ? fmt::format("{}[{}]", launch.kernel, unit) : display_name(entry->function);
       set_compute_id(*kernel, units > 1 ? unit : 0, prepared->compute_id);
       prepared->range = launch.range;
+      // Work-group g runs on compute unit g mod N, on every build (the model and ir run each
+      // unit's copy on its share; golden's one invocation gives each group that unit's id).
+      if (launch.range && entries.size() > 1) {
+        prepared->first_group = uint64_t(unit);
+        prepared->group_stride = entries.size();
+      } else if (launch.range && kernel->total_compute_units() > 1) {
+        prepared->compute_ids_of = kernel;
+      }
       prepared->args = std::make_unique<NativeArguments>(
           launch.args, [this](const std::string& pipe) { return stream_address(pipe, 0); });
       invocations.push_back(std::move(prepared));
@@ -177,9 +189,15 @@ class SdkThreadBackend final : public KernelBackend {
     std::copy(l.compute_id, l.compute_id + 3, current_compute_unit);
     auto* entry = native_.object->function<Entry>(l.entry->launch_symbol.c_str());
     void** args = l.args->pointers();
-    if (l.range)
-      runtime::run_work_items(*l.range, {native_.uses_barriers, 256 * 1024}, [&] { entry(args); });
-    else
+    if (l.range) {
+      runtime::WorkItemOptions options{
+          native_.uses_barriers, 256 * 1024, l.first_group, l.group_stride, {}};
+      if (const model::KernelInfo* k = l.compute_ids_of)
+        options.on_group = [k](uint64_t group) {
+          set_compute_id(*k, int(group % uint64_t(k->total_compute_units())), current_compute_unit);
+        };
+      runtime::run_work_items(*l.range, options, [&] { entry(args); });
+    } else
       runtime::run_single_work_item([&] { entry(args); });
   }
 

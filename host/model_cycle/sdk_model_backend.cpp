@@ -25,6 +25,7 @@ struct Invocation {
   std::optional<runtime::NdRange> range;
   int simd = 1;
   int latency_cycles = 0;
+  uint64_t first_group = 0, group_stride = 1;  // NDRange: its compute unit's share of the groups
 };
 
 // The cycles counter of the module, for the NDRange issue and drain cycles.
@@ -74,10 +75,12 @@ class SdkModelBackend final : public KernelBackend {
           launch.args, [this](const std::string& pipe) { return pipe_token(pipe); });
       invocations.push_back(std::move(inv));
     }
-    if (launch.range && invocations.size() > 1)
-      throw std::invalid_argument(fmt::format(
-          "{}: an NDRange kernel with num_compute_units on the cycle model (not supported yet)",
-          launch.kernel));
+    // Work-group g runs on compute unit g mod N (each unit's copy takes its share in turn).
+    if (launch.range)
+      for (size_t unit = 0; unit < invocations.size(); ++unit) {
+        invocations[unit]->first_group = unit;
+        invocations[unit]->group_stride = invocations.size();
+      }
     phases_.back()[launch.queue].push_back(std::move(invocations));
   }
 
@@ -188,7 +191,9 @@ class SdkModelBackend final : public KernelBackend {
     }
     drain_latency_cycles = latency_of(inv.entry->function);
     uint64_t issued = 0;
-    runtime::run_work_items(*inv.range, {native_->uses_barriers, 256 * 1024}, [&] {
+    const runtime::WorkItemOptions options{
+        native_->uses_barriers, 256 * 1024, inv.first_group, inv.group_stride, {}};
+    runtime::run_work_items(*inv.range, options, [&] {
       entry(args);
       if (++issued % uint64_t(inv.simd) == 0) *cycles_counter += 1;
     });

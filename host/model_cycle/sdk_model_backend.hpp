@@ -4,7 +4,7 @@
 // - a single-work-item kernel counts its pipelined loops' II per iteration and their latency
 //   per loop invocation, as for the seed designs;
 // - an NDRange kernel's work-items enter its pipeline one per cycle per SIMD lane
-//   (num_simd_work_items), each compute unit taking its share of the work-groups in turn; the
+//   (num_simd_work_items), each compute unit (work-group g on unit g mod N) side by side; the
 //   pipeline's latency is added once when it drains: at the end of the range and at each
 //   barrier (once per work-group);
 // - a channel without a depth attribute is modelled with depth 1 (one register stage);

@@ -177,7 +177,8 @@ class SdkPoclBackend final : public KernelBackend {
       if (use.compute_id)
         throw std::invalid_argument(fmt::format(
             "pocl: kernel {} is launched as an NDRange and calls get_compute_id(), not supported "
-            "on the pocl target (golden answers 0; PoCL would answer the work-group's id)",
+            "on the pocl target (golden, ir and the model give work-group g the compute unit g mod "
+            "N; PoCL has no compute units to answer with)",
             launch.kernel));
       const runtime::NdRange& range = *launch.range;
       uint64_t groups = 1;

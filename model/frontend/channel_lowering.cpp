@@ -232,13 +232,47 @@ std::string compute_unit_name(const std::string& kernel, int index) {
   return fmt::format("{}.cu{}", kernel, index);
 }
 
+namespace {
+
+bool used_in(const llvm::Value* value, const llvm::Function& function) {
+  for (const llvm::User* user : value->users()) {
+    if (const auto* inst = llvm::dyn_cast<llvm::Instruction>(user)) {
+      if (inst->getFunction() == &function) return true;
+    } else if (llvm::isa<llvm::ConstantExpr>(user) && used_in(user, function)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The kernel's __local variables (address space 3 globals it uses): each compute unit has its own.
+std::vector<llvm::GlobalVariable*> local_variables_of(llvm::Module& module,
+                                                      const llvm::Function& kernel) {
+  std::vector<llvm::GlobalVariable*> locals;
+  for (llvm::GlobalVariable& g : module.globals())
+    if (g.getAddressSpace() == 3 && used_in(&g, kernel)) locals.push_back(&g);
+  return locals;
+}
+
+}  // namespace
+
 void replicate_compute_units(llvm::Module& module, const SdkProgram& program) {
   for (const KernelInfo& k : program.kernels) {
     const int units = k.total_compute_units();
     llvm::Function* original = module.getFunction(k.name);
     if (units <= 1 || !original) continue;
+    const std::vector<llvm::GlobalVariable*> locals = local_variables_of(module, *original);
     for (int i = 0; i < units; ++i) {
       llvm::ValueToValueMapTy map;
+      for (llvm::GlobalVariable* local : locals) {
+        auto* own = new llvm::GlobalVariable(
+            module, local->getValueType(), local->isConstant(), local->getLinkage(),
+            local->hasInitializer() ? local->getInitializer() : nullptr,
+            fmt::format("{}.cu{}", local->getName().str(), i), nullptr, local->getThreadLocalMode(),
+            local->getAddressSpace());
+        own->copyAttributesFrom(local);
+        map[local] = own;
+      }
       llvm::Function* copy = llvm::CloneFunction(original, map);
       copy->setName(compute_unit_name(k.name, i));
       const uint64_t id[3] = {uint64_t(i % k.compute_units[0]),
@@ -262,6 +296,8 @@ void replicate_compute_units(llvm::Module& module, const SdkProgram& program) {
       }
     }
     original->eraseFromParent();
+    for (llvm::GlobalVariable* local : locals)
+      if (local->use_empty()) local->eraseFromParent();
   }
 }
 

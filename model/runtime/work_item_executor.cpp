@@ -239,6 +239,20 @@ void run_group(FiberRun& run, std::vector<Fiber>& fibers, const FiberStacks& sta
   }
 }
 
+// The work-groups of this share (flat index, dimension 0 fastest) in order.
+template <typename Body>
+void for_each_group(ItemState& state, const WorkItemOptions& options, const Body& body) {
+  uint64_t* const group = state.group_id;
+  uint64_t flat = 0;
+  for (group[2] = 0; group[2] < state.num_groups[2]; ++group[2])
+    for (group[1] = 0; group[1] < state.num_groups[1]; ++group[1])
+      for (group[0] = 0; group[0] < state.num_groups[0]; ++group[0], ++flat) {
+        if (flat % options.group_stride != options.first_group) continue;
+        if (options.on_group) options.on_group(flat);
+        body();
+      }
+}
+
 void run_with_fibers(ItemState& state, const WorkItemOptions& options,
                      const std::function<void()>& item) {
   const size_t count = static_cast<size_t>(state.group_items);
@@ -255,25 +269,17 @@ void run_with_fibers(ItemState& state, const WorkItemOptions& options,
     fiber.local_id[2] = i / (state.local_size[0] * state.local_size[1]);
   }
   state.fibers = &run;
-  for (uint64_t g2 = 0; g2 < state.num_groups[2]; ++g2)
-    for (uint64_t g1 = 0; g1 < state.num_groups[1]; ++g1)
-      for (uint64_t g0 = 0; g0 < state.num_groups[0]; ++g0) {
-        state.group_id[0] = g0;
-        state.group_id[1] = g1;
-        state.group_id[2] = g2;
-        run_group(run, fibers, stacks, state);
-      }
+  for_each_group(state, options, [&] { run_group(run, fibers, stacks, state); });
 }
 
-void run_plain(ItemState& state, const std::function<void()>& item) {
-  uint64_t* const group = state.group_id;
+void run_plain(ItemState& state, const WorkItemOptions& options,
+               const std::function<void()>& item) {
   uint64_t* const local = state.local_id;
-  for (group[2] = 0; group[2] < state.num_groups[2]; ++group[2])
-    for (group[1] = 0; group[1] < state.num_groups[1]; ++group[1])
-      for (group[0] = 0; group[0] < state.num_groups[0]; ++group[0])
-        for (local[2] = 0; local[2] < state.local_size[2]; ++local[2])
-          for (local[1] = 0; local[1] < state.local_size[1]; ++local[1])
-            for (local[0] = 0; local[0] < state.local_size[0]; ++local[0]) item();
+  for_each_group(state, options, [&] {
+    for (local[2] = 0; local[2] < state.local_size[2]; ++local[2])
+      for (local[1] = 0; local[1] < state.local_size[1]; ++local[1])
+        for (local[0] = 0; local[0] < state.local_size[0]; ++local[0]) item();
+  });
 }
 
 }  // namespace
@@ -293,6 +299,8 @@ uint64_t NdRange::work_group_items() const {
 void run_work_items(const NdRange& range, const WorkItemOptions& options,
                     const std::function<void()>& item) {
   validate(range);
+  if (options.group_stride == 0 || options.first_group >= options.group_stride)
+    throw std::invalid_argument("run_work_items: a share of the work-groups outside the stride");
   ItemState state;
   state.work_dim = range.dimensions;
   for (unsigned d = 0; d < range.dimensions; ++d) {
@@ -306,7 +314,7 @@ void run_work_items(const NdRange& range, const WorkItemOptions& options,
   if (options.uses_barriers && state.group_items > 1)
     run_with_fibers(state, options, item);
   else
-    run_plain(state, item);
+    run_plain(state, options, item);
 }
 
 void run_single_work_item(const std::function<void()>& item) {

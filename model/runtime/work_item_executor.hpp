@@ -52,8 +52,8 @@ enum class WorkItemQuery : int {
 };
 
 struct NdRange {
-  unsigned dimensions = 1;               // 1..3
-  uint64_t global_size[3] = {1, 1, 1};   // each a multiple of local_size
+  unsigned dimensions = 1;              // 1..3
+  uint64_t global_size[3] = {1, 1, 1};  // each a multiple of local_size
   uint64_t local_size[3] = {1, 1, 1};
   uint64_t global_offset[3] = {0, 0, 0};
   uint64_t work_items() const;
@@ -68,8 +68,13 @@ class WorkItemError : public std::runtime_error {
 };
 
 struct WorkItemOptions {
-  bool uses_barriers = false;         // the kernel (or anything it calls) calls barrier()
+  bool uses_barriers = false;             // the kernel (or anything it calls) calls barrier()
   size_t fiber_stack_bytes = 256 * 1024;  // rounded up to pages, at least 16 KiB; guard page below
+  // This call's share of the work-groups: those whose flat index (dimension 0 fastest) is
+  // first_group modulo group_stride (a compute unit's share: its id modulo the unit count).
+  uint64_t first_group = 0;
+  uint64_t group_stride = 1;
+  std::function<void(uint64_t flat_group)> on_group;  // before each work-group of the share
 };
 
 // Runs `item` once per work-item of `range`, with tf_rt_work_item answering for the current one

@@ -77,6 +77,32 @@ TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
         << global << "/" << local;
 }
 
+std::string reverse_on_units(int global) {
+  return fmt::format(R"(kernel: {}
+buffers:
+  input: {{type: int, count: {}, fill: ramp}}
+  out:   {{type: int, count: {}}}
+launches:
+  - {{kernel: reverse_on_units, args: {{in: input, out: out, scratch: {{local: 64}}}}, global: [{}], local: [16]}}
+)",
+                     kernel("ndrange_compute_units.cl"), global, global, global);
+}
+
+TEST(SdkModelTiming, NdRangeComputeUnitsShareTheWorkGroups) {
+  const auto native =
+      model::build_sdk_native({kernel("ndrange_compute_units.cl"), {}, {}}, model::SdkBuild::timed);
+  const int latency = model::read_timing_table(*native.object)
+                          .kernel("reverse_on_units.cu0")
+                          .straight_line_latency_cycles;
+  ASSERT_GT(latency, 0);
+  // Four units side by side, each issuing a quarter of the work-items and draining once per
+  // group at its barrier and once at the end.
+  for (const int global : {128, 256, 512})
+    EXPECT_EQ(model_cycles(reverse_on_units(global)),
+              uint64_t(global / 4 + (global / 16 / 4 + 1) * latency))
+        << global;
+}
+
 // The two kernels of wait_between_launches.cl on two queues, with or without the host's wait
 // between them, or one of them alone.
 std::string two_launches(const std::string& launches) {
