@@ -209,7 +209,8 @@ function(testbench_golden name status)
   set_tests_properties(testbench/sdk_${name} PROPERTIES LABELS model TIMEOUT 120)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
-             host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units)
+             host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units
+             dialect)
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
@@ -233,8 +234,10 @@ foreach(name compute_units autorun_stage polling_consumer host_pipe_loopback ii_
              vector_channels wait_between_launches ndrange_compute_units_reverse)
   testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
 endforeach()
-# get_compute_id() in an NDRange launch: refused on pocl, naming the kernel (exit 1).
+# get_compute_id() in an NDRange launch: refused on pocl, naming the kernel (exit 1); so is the
+# dialect file's __local variable.
 testbench_pocl_golden(ndrange_compute_units 1 --targets pocl --timeout 30)
+testbench_pocl_golden(dialect 1 --targets pocl --timeout 30)
 # A __local variable declared in a kernel is refused on pocl (PoCL shares a called kernel's
 # __local storage between concurrent work-groups): exit 1 with the reason.
 testbench_pocl_golden(local_barrier_wg16 1 --targets pocl --timeout 30)

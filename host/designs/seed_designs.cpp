@@ -169,40 +169,43 @@ void pack3(const Event& e, std::vector<int32_t>& into) {
   into.push_back(PACK_PC(int32_t(e.polarity), int32_t(e.camera)));
 }
 
-// Per packet, both cameras' events merged, 3 ints each: one invocation.
-void combined_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+// Per packet, both cameras' events merged, 3 ints each, into one invocation's buffers; the
+// launches come from `launches_of(k, events, input, output)`.
+template <typename LaunchesOf>
+void merged_packets(SeedHost& host, const SeedProgramInput& in, DesignRun& run,
+                    const LaunchesOf& launches_of) {
   std::vector<int32_t> input, output;
   for (size_t k = 0; k < in.packets(); ++k) {
     const auto packet = in.packet(k);
     input.clear();
     for (const Event& e : packet) pack3(e, input);
     output.assign(output_ints(packet.size(), in.params), 0);
-    invoke(host, input, output,
-           {task("combinedAggregatorOpenCLBlock",
-                 {buffer_arg(input, "buffer"), int_arg(int32_t(packet.size())),
-                  int_arg(in.deadline_us()), buffer_arg(output, "out"), int_arg(k == 0),
-                  int_arg(k + 1 == in.packets())})},
+    invoke(host, input, output, launches_of(k, int32_t(packet.size()), input, output),
            packet.size(), false, Camera::left, run);
   }
 }
 
-// As combined, with the aggregator and the level producer as two kernels on two queues joined
-// by the channel ca2p: the device returns levels.
+// One invocation per packet.
+void combined_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
+  merged_packets(host, in, run, [&](size_t k, int32_t events, auto& input, auto& output) {
+    return std::vector{
+        task("combinedAggregatorOpenCLBlock",
+             {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+              buffer_arg(output, "out"), int_arg(k == 0), int_arg(k + 1 == in.packets())})};
+  });
+}
+
+// The aggregator and the level producer as two kernels on two queues joined by the channel
+// ca2p: the device returns levels.
 void channels_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
-  std::vector<int32_t> input, output;
-  for (size_t k = 0; k < in.packets(); ++k) {
-    const auto packet = in.packet(k);
-    input.clear();
-    for (const Event& e : packet) pack3(e, input);
-    output.assign(output_ints(packet.size(), in.params), 0);
+  merged_packets(host, in, run, [&](size_t k, int32_t events, auto& input, auto& output) {
     const int32_t initialize = k == 0, flush = k + 1 == in.packets();
-    invoke(host, input, output,
-           {task("combinedAggregator",
-                 {buffer_arg(input, "buffer"), int_arg(int32_t(packet.size())),
-                  int_arg(in.deadline_us()), int_arg(initialize), int_arg(flush)}),
-            task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)},
-           packet.size(), false, Camera::left, run);
-  }
+    return std::vector{
+        task("combinedAggregator",
+             {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+              int_arg(initialize), int_arg(flush)}),
+        task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)};
+  });
 }
 
 std::vector<std::byte> int4_bytes(int32_t a, int32_t b, int32_t c, int32_t d) {
