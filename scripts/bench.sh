@@ -20,14 +20,18 @@ for design in $(grep "^[a-z]" kernels/stereo/DESIGNS); do
   done
 done
 echo
-echo "== cycle model against golden, channels design, bundled scene (wall time of one run each)"
+echo "== cycle model against golden, channels design, bundled scene (fastest of 3 interleaved runs each)"
 wall_ms() { sed -n 's/^  wall time *\([0-9.]*\) ms/\1/p' <<<"$1"; }
-golden_out=$("$build_dir/threefold" run --design channels --target golden "$scene/left.dat" "$scene/right.dat")
-model_out=$("$build_dir/threefold" run --design channels --target model "$scene/left.dat" "$scene/right.dat")
-golden_ms=$(wall_ms "$golden_out")
-model_ms=$(wall_ms "$model_out")
+golden_ms="" model_ms=""
+for round in 1 2 3; do
+  g=$(wall_ms "$("$build_dir/threefold" run --design channels --target golden "$scene/left.dat" "$scene/right.dat")")
+  m=$(wall_ms "$("$build_dir/threefold" run --design channels --target model "$scene/left.dat" "$scene/right.dat")")
+  echo "  round $round: golden $g ms, model $m ms"
+  golden_ms=$(awk -v a="$golden_ms" -v b="$g" 'BEGIN { print (a == "" || b < a) ? b : a }')
+  model_ms=$(awk -v a="$model_ms" -v b="$m" 'BEGIN { print (a == "" || b < a) ? b : a }')
+done
 ratio=$(awk -v m="$model_ms" -v g="$golden_ms" 'BEGIN { printf "%.2f", m / g }')
-echo "golden ${golden_ms} ms, model ${model_ms} ms: the model takes ${ratio}x golden's time (target <= 1.5x)"
+echo "golden ${golden_ms} ms, model ${model_ms} ms (fastest runs): the model takes ${ratio}x golden's time (target <= 1.5x)"
 awk -v r="$ratio" 'BEGIN { exit !(r <= 1.5) }' || { echo "bench: the model is more than 1.5x slower than golden"; exit 1; }
 echo
 echo "== RTL co-simulation speed, channels design, bundled scene (threefold-cosim, no model run)"
