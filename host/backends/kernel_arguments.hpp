@@ -1,7 +1,7 @@
 #pragma once
 // A launch's arguments laid out as the native builds' entry points take them
-// (`tf_launch.<kernel>(void** args)`: args[i] points at parameter i's value), shared by every
-// backend that runs native kernel code in this process.
+// (`tf_launch.<kernel>(void** args)`, golden C++'s `tf_launch_<kernel>`: args[i] points at
+// parameter i's value), shared by every backend that runs native kernel code in this process.
 #include <cstddef>
 #include <functional>
 #include <memory>

@@ -1,8 +1,9 @@
 #pragma once
-// The launch seam (DESIGN 7, 8): what every host program - a testbench file's, and in time the
-// seed designs' - asks of a build. "Launch kernel K with these arguments on queue Q; wait."
+// The launch seam (DESIGN 7, 8): what every host program - a testbench file's and the seed
+// designs' - asks of a build. "Launch kernel K with these arguments on queue Q; wait."
 // Buffers are host memory the kernels see as __global pointers (the native builds share the
-// process; an OpenCL build copies them in and out around the run).
+// process; an OpenCL build copies them in at the launch and out at finish() or wait()). Since a
+// launch may start late, its buffers must live until the next finish() or wait().
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -33,8 +34,9 @@ struct KernelLaunch {
   int queue = 0;                          // launches on one queue run in order
 };
 
-// A host pipe argument or an io("name") channel, fed by the host before the kernels run
-// (`host_writes`) or drained by it after they end.
+// A host pipe argument or an io("name") channel, fed by the host (`host_writes`) or drained by
+// it: all at once (`input` before the run, up to `count` values after it), or value by value
+// through write_stream_value / read_stream_value.
 struct HostStream {
   std::string name;  // host pipe: the parameter's name; io channel: its io("name")
   bool host_writes = true;

@@ -1,7 +1,5 @@
 #include "designs/design_config.hpp"
 
-#include <fmt/format.h>
-
 #include <stdexcept>
 
 #include "stereo/stereo_config.h"

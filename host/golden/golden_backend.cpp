@@ -23,6 +23,7 @@ class GoldenBackend final : public KernelBackend {
   }
 
   void launch(const KernelLaunch& launch) override {
+    if (launch.range) throw_unsupported("an NDRange launch of a portability-header kernel");
     using Entry = void(void**);
     auto* entry = library_->function<Entry>(("tf_launch_" + launch.kernel).c_str());
     auto args = std::make_shared<NativeArguments>(launch.args, [this](const std::string& name) {

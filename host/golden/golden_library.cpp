@@ -6,7 +6,6 @@
 
 #include "support/content_hash.hpp"
 #include "support/source_paths.hpp"
-#include "support/text_file.hpp"
 
 namespace threefold {
 namespace {

@@ -120,12 +120,19 @@ class SdkThreadBackend final : public KernelBackend {
       if (k.autorun) start_autorun(k);
     // The launches between two barriers run together; the host waits for them (the autorun
     // kernels keep waiting on their channels) before the next ones start.
+    // One --timeout for the whole run, as pocl counts it.
+    const auto deadline = std::chrono::steady_clock::now() + timeout_;
+    const auto time_left = [&] {
+      return std::max(std::chrono::milliseconds(0),
+                      std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now()));
+    };
     for (size_t phase = 0; phase + 1 < phases_.size(); ++phase) {
       start_launches(phases_[phase]);
-      runtime_.settle(timeout_);
+      runtime_.settle(time_left());
     }
     start_launches(phases_.back());
-    runtime_.wait(timeout_);
+    runtime_.wait(time_left());
     BackendResult result;
     for (const HostStream& drain : drains_) {
       void* address = stream_address(drain.name, drain.value_bytes);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <set>
 
 #include "backends/kernel_arguments.hpp"
 #include "cycle/board_profile.hpp"
@@ -40,6 +41,10 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
   }
 
   void launch(const KernelLaunch& launch) override {
+    if (launch.range) throw_unsupported("an NDRange launch of a portability-header kernel");
+    // Launches between two finish() calls run side by side, so each needs a queue of its own.
+    if (!queues_running_.insert(launch.queue).second)
+      throw_unsupported("two launches on one queue between finish() calls");
     charge(cycles_of_us(board_["kernel_launch_us"]), "kernel launches");
     if (running_launches_++ == 0) busy_since_cycle_ = sim_.now_cycles();
     using Entry = void(void**);
@@ -54,6 +59,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
     sim_.wait_kernels();
     if (running_launches_ > 0) kernel_active_cycles_ += sim_.now_cycles() - busy_since_cycle_;
     running_launches_ = 0;
+    queues_running_.clear();
   }
 
   void transfer_to_device(uint64_t bytes) override {
@@ -223,6 +229,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
   std::map<std::string, std::unique_ptr<Pipe>> pipes_;
   std::map<std::string, uint64_t> host_cycles_;
   int running_launches_ = 0;
+  std::set<int> queues_running_;  // the queues with a launch since the last finish()
   uint64_t busy_since_cycle_ = 0, last_input_cycle_ = 0;
   uint64_t kernel_active_cycles_ = 0, device_events_ = 0, disparities_ = 0, input_seen_ = 0;
   std::vector<uint64_t> latencies_;

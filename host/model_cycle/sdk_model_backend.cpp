@@ -75,7 +75,16 @@ class SdkModelBackend final : public KernelBackend {
           launch.args, [this](const std::string& pipe) { return pipe_token(pipe); });
       invocations.push_back(std::move(inv));
     }
-    // Work-group g runs on compute unit g mod N (each unit's copy takes its share in turn).
+    // The work-item executor keeps its state per OS thread, and SystemC's processes share one:
+    // units side by side may only interleave where no work-item waits (no channel operations).
+    if (launch.range && invocations.size() > 1)
+      for (const model::RuntimeSite& site : native_->sites)
+        if (site.function.rfind(launch.kernel + ".cu", 0) == 0)
+          throw std::invalid_argument(fmt::format(
+              "{}: an NDRange kernel with num_compute_units and channel operations ({}) on the "
+              "cycle model (not supported yet: the units' work-items would interleave)",
+              launch.kernel, site.location));
+    // Work-group g runs on compute unit g mod N, the units side by side.
     if (launch.range)
       for (size_t unit = 0; unit < invocations.size(); ++unit) {
         invocations[unit]->first_group = unit;

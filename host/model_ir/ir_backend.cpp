@@ -64,6 +64,7 @@ class IrBackend final : public KernelBackend {
   }
 
   void launch(const KernelLaunch& launch) override {
+    if (launch.range) throw_unsupported("an NDRange launch of a portability-header kernel");
     using Entry = void(void**);
     auto* entry = module_->function<Entry>(("tf_launch." + launch.kernel).c_str());
     auto args = std::make_shared<NativeArguments>(

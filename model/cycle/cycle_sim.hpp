@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "native/instrument.hpp"
 #include "cycle/wave_recorder.hpp"
+#include "native/instrument.hpp"
 
 namespace threefold {
 class SharedObject;
@@ -169,7 +169,7 @@ class CycleSim {
   std::vector<ChannelStats> channel_stats() const;
   uint64_t cycles_since_start() const;  // cycles since this simulation's first run
   const WaveRecorder& waves() const { return waves_; }
-  // Counters the host model adds to the waveform ("host.packets", ...).
+  // Counters the host model adds to the waveform ("host.input_events", ...).
   void wave_counter(const std::string& name, uint64_t value);
 
   // The runtime's entry points (called from the modules' shims).
