@@ -210,10 +210,11 @@ function(testbench_golden name status)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
              host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units
-             dialect)
+             dialect local_channel_groups local_channel_one_group)
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
+testbench_golden(wait_deadlock 4)
 testbench_golden(syntax_error 1)
 testbench_golden(argument_mismatch 1)
 testbench_golden(two_writers 1)
@@ -231,18 +232,18 @@ function(testbench_pocl_golden name status)
                        FIXTURES_REQUIRED opencl)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer host_pipe_loopback ii_two
-             vector_channels wait_between_launches ndrange_compute_units_reverse)
+             vector_channels wait_between_launches ndrange_compute_units_reverse
+             local_barrier_wg16 local_barrier_wg64 local_channel_one_group dialect)
   testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
 endforeach()
-# get_compute_id() in an NDRange launch: refused on pocl, naming the kernel (exit 1); so is the
-# dialect file's __local variable.
+# Refused on pocl, exit 1 with the reason: get_compute_id() in an NDRange launch; a kernel with
+# channels and a __local variable launched as several work-groups (PoCL would share the variable
+# among them).
 testbench_pocl_golden(ndrange_compute_units 1 --targets pocl --timeout 30)
-testbench_pocl_golden(dialect 1 --targets pocl --timeout 30)
-# A __local variable declared in a kernel is refused on pocl (PoCL shares a called kernel's
-# __local storage between concurrent work-groups): exit 1 with the reason.
-testbench_pocl_golden(local_barrier_wg16 1 --targets pocl --timeout 30)
+testbench_pocl_golden(local_channel_groups 1 --targets pocl --timeout 30)
 # pocl alone (golden stops first): its own deadlock report, and a kernel that never ends.
 testbench_pocl_golden(autorun_deadlock 4 --targets pocl --timeout 30)
+testbench_pocl_golden(wait_deadlock 4 --targets pocl --timeout 30)
 testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)
 # ---- end: users' kernels on pocl --------------------------------------------------------------
 # DESIGN 8: no folder includes from a layer above it.
@@ -266,6 +267,10 @@ set(tb tests/testbenches)
 # The same deadlock found by the cycle model, naming both autorun kernels and their lines.
 testbench_command(sdk_autorun_deadlock_model 4 testbench_autorun_deadlock_model
                   run --testbench ${tb}/autorun_deadlock.yaml --target model)
+# A wait before the launch that would feed the waited-for kernel: the model's report says the
+# writer has not been launched (not that it finished).
+testbench_command(sdk_wait_deadlock_model 4 testbench_wait_deadlock_model
+                  run --testbench ${tb}/wait_deadlock.yaml --target model)
 # depths --testbench: the channel sizes a user's kernels need, found on the cycle model.
 testbench_command(sdk_depths_autorun_stage 0 testbench_depths_autorun_stage
                   depths --testbench ${tb}/autorun_stage.yaml --max-depth 64)

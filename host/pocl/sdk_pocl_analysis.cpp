@@ -33,6 +33,16 @@ const char* work_item_function(llvm::StringRef name) {
   return nullptr;
 }
 
+// The functions whose instructions use `value`, through constant expressions too.
+void add_using_functions(const llvm::Value& value, std::set<const llvm::Function*>& functions) {
+  for (const llvm::User* user : value.users()) {
+    if (const auto* inst = llvm::dyn_cast<llvm::Instruction>(user))
+      functions.insert(inst->getFunction());
+    else if (llvm::isa<llvm::ConstantExpr>(user))
+      add_using_functions(*user, functions);
+  }
+}
+
 // What one function does itself, and whom it calls.
 struct FunctionUse {
   PoclKernelUse own;
@@ -83,6 +93,12 @@ PoclProgramFacts analyse_for_pocl(const model::SdkModule& module) {
         }
       }
   }
+  for (const llvm::GlobalVariable& g : module.module->globals()) {
+    if (g.getAddressSpace() != 3) continue;  // __local in the front end's spir64 IR
+    std::set<const llvm::Function*> functions;
+    add_using_functions(g, functions);
+    for (const llvm::Function* f : functions) uses[f].own.local_variables.insert(g.getName().str());
+  }
   for (const model::KernelInfo& kernel : module.program.kernels) {
     const llvm::Function* root = module.module->getFunction(kernel.name);
     PoclKernelUse& total = facts.kernels[kernel.name];
@@ -100,6 +116,7 @@ PoclProgramFacts analyse_for_pocl(const model::SdkModule& module) {
                                        use.own.work_item_functions.end());
       total.compute_id |= use.own.compute_id;
       total.channels |= use.own.channels;
+      total.local_variables.insert(use.own.local_variables.begin(), use.own.local_variables.end());
       pending.insert(pending.end(), use.callees.begin(), use.callees.end());
     }
   }

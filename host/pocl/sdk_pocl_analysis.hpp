@@ -2,8 +2,8 @@
 // What the pocl build of a user's kernel file needs to know from the front end's IR
 // (model/frontend/sdk_frontend.hpp) besides the declarations: where each channel operation is
 // (so a report names the function behind a ring's blocked operation, from the line the prelude's
-// macros record), and which work-item functions each kernel reaches (so a launch PoCL would run
-// differently from golden is refused instead).
+// macros record), and which work-item functions and __local variables each kernel reaches (so a
+// launch PoCL would run differently from golden is refused instead).
 #include <map>
 #include <set>
 #include <string>
@@ -25,6 +25,7 @@ struct PoclKernelUse {
   std::set<std::string> work_item_functions;  // "get_global_id", ... reached from the kernel
   bool compute_id = false;                    // reaches get_compute_id()
   bool channels = false;                      // reaches a channel or pipe operation
+  std::set<std::string> local_variables;      // __local variables declared in what it reaches
 };
 
 struct PoclProgramFacts {

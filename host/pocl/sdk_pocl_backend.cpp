@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -49,6 +50,7 @@ struct Invocation {
   int phase = 0;               // launches of a later phase wait for every earlier one (barrier)
   int spinning = 1;            // work-groups that may wait on rings at the same time
   bool known_contexts = true;  // false: an NDRange, whose running work-groups PoCL does not say
+  bool direct = false;         // the user's kernel itself, not a wrapper: it touches no ring
   KernelLaunch launch;
   ClKernel object;
   ClEvent event;
@@ -119,23 +121,7 @@ class SdkPoclBackend final : public KernelBackend {
       : source_(source),
         module_(model::compile_sdk_source(source)),
         facts_(analyse_for_pocl(module_)),
-        timeout_(timeout) {
-    refuse_local_variables();
-  }
-
-  // PoCL runs the user's kernel as a function called from our wrapper kernel, and keeps a
-  // called function's __local variables in storage that concurrent work-groups share: the
-  // results would depend on PoCL's threads. Refused until the wrapper passes them as __local
-  // arguments.
-  void refuse_local_variables() const {
-    for (const llvm::GlobalVariable& g : module_.module->globals())
-      if (g.getAddressSpace() == 3)
-        throw std::runtime_error(fmt::format(
-            "pocl: {}: the __local variable {} declared in a kernel is not supported on the pocl "
-            "target yet (PoCL would share it between concurrent work-groups); __local pointer "
-            "arguments are",
-            source_.file.filename().string(), g.getName().str()));
-  }
+        timeout_(timeout) {}
 
   ~SdkPoclBackend() override {
     if (run_ && run_->rings && !stopped_) {
@@ -153,8 +139,10 @@ class SdkPoclBackend final : public KernelBackend {
 
   std::string execution_mode() const override {
     return fmt::format(
-        "PoCL, the unmodified file between a prelude and a generated epilogue, {} command "
+        "PoCL, the {} file between a prelude and a generated epilogue, {} command "
         "queue{} running together, channels and host pipes as rings in shared virtual memory",
+        module_.rewritten_files.empty() ? "unmodified"
+                                        : "user's (helpers' __local arrays static __global)",
         queue_count_, queue_count_ == 1 ? "" : "s");
   }
 
@@ -173,6 +161,7 @@ class SdkPoclBackend final : public KernelBackend {
     invocation.phase = phase_;
     invocation.launch = launch;
     const PoclKernelUse& use = facts_.kernels[launch.kernel];
+    invocation.direct = !use.channels;
     if (launch.range) {
       if (use.compute_id)
         throw std::invalid_argument(fmt::format(
@@ -191,6 +180,7 @@ class SdkPoclBackend final : public KernelBackend {
       check_compute_units(*kernel);
       invocation.spinning = kernel->total_compute_units();
     }
+    if (!invocation.direct) refuse_shared_locals(invocation);
     pending_.push_back(std::move(invocation));
   }
 
@@ -203,7 +193,7 @@ class SdkPoclBackend final : public KernelBackend {
     std::vector<PoclRingSpec> specs = ring_specs();
     OpenClDevice& device = device_with_threads(worker_threads());
 
-    PoclProgramSource text = make_pocl_program_source(source_, program());
+    PoclProgramSource text = make_pocl_program_source(source_, module_);
     if (abandoned_runs > 0)
       text.text += fmt::format("/* after {} abandoned runs */\n", abandoned_runs);
     try {
@@ -228,14 +218,17 @@ class SdkPoclBackend final : public KernelBackend {
       invocation.kernel = &k;
       invocation.autorun = true;
       invocation.spinning = k.total_compute_units();
-      invocation.object = make_kernel(pocl_autorun_wrapper(k.name));
+      refuse_shared_locals(invocation);
+      invocation.object = make_kernel(pocl_autorun_wrapper(k.name), true);
       run.autorun_queues.push_back(device.make_queue());
       enqueue_units(run.autorun_queues.back().get(), invocation, {});
       run.invocations.push_back(std::move(invocation));
     }
     for (Invocation& pending : pending_) {
       Invocation& invocation = run.invocations.emplace_back(std::move(pending));
-      invocation.object = make_kernel(pocl_launch_wrapper(invocation.launch.kernel));
+      invocation.object = invocation.direct
+                              ? make_kernel(invocation.launch.kernel, false)
+                              : make_kernel(pocl_launch_wrapper(invocation.launch.kernel), true);
       set_arguments(device, invocation);
       auto [queue, fresh] = run.queues.try_emplace(invocation.queue);
       if (fresh) queue->second = device.make_queue();
@@ -289,6 +282,31 @@ class SdkPoclBackend final : public KernelBackend {
             "target (its compute units run as work-groups of one work-item there; golden "
             "answers as one work-item)",
             kernel.name, question));
+  }
+
+  // A kernel that touches channels runs inside a wrapper kernel, and PoCL gives only the
+  // enqueued kernel's own __local variables storage per work-group: the called kernel's are
+  // shared by every work-group that runs at once, and results would depend on PoCL's threads.
+  // Refused where more than one work-group of the kernel can run at once.
+  void refuse_shared_locals(const Invocation& invocation) const {
+    const PoclKernelUse& use = facts_.kernels.at(invocation.kernel->name);
+    if (use.local_variables.empty()) return;
+    std::string why;
+    if (invocation.launch.range && invocation.spinning > 1)
+      why = "an NDRange launch of several work-groups";
+    else if (!invocation.launch.range && invocation.kernel->total_compute_units() > 1)
+      why = "its compute units";
+    else
+      for (const Invocation& other : pending_)
+        if (other.kernel == invocation.kernel && other.phase == invocation.phase)
+          why = "a second launch of it in the same phase";
+    if (why.empty()) return;
+    throw std::invalid_argument(fmt::format(
+        "pocl: kernel {} uses channels and the __local variable {}, and {} would run work-groups "
+        "that share it on the pocl target (PoCL runs a kernel with channels inside a wrapper "
+        "kernel and keeps the called kernel's __local variables once for all work-groups); "
+        "__local pointer arguments work, and so do __local variables in kernels without channels",
+        invocation.kernel->name, *use.local_variables.begin(), why));
   }
 
   // The channels' elements in declaration order (the epilogue's numbering), then the host pipes.
@@ -364,12 +382,14 @@ class SdkPoclBackend final : public KernelBackend {
     return threads;
   }
 
-  ClKernel make_kernel(const std::string& name) {
+  // A wrapper's first argument is the rings; a kernel enqueued directly has none of its own.
+  ClKernel make_kernel(const std::string& name, bool rings) {
     cl_int status;
     ClKernel kernel(clCreateKernel(run_->program, name.c_str(), &status));
     cl_check(status, "clCreateKernel");
-    void* rings = run_->rings->base();
-    cl_check(clSetKernelArgSVMPointer(kernel.get(), 0, rings), "clSetKernelArgSVMPointer");
+    if (rings)
+      cl_check(clSetKernelArgSVMPointer(kernel.get(), 0, run_->rings->base()),
+               "clSetKernelArgSVMPointer");
     return kernel;
   }
 
@@ -378,7 +398,7 @@ class SdkPoclBackend final : public KernelBackend {
     const std::vector<KernelArg>& args = invocation.launch.args;
     for (size_t i = 0; i < args.size(); ++i) {
       const KernelArg& arg = args[i];
-      const cl_uint index = cl_uint(i + 1);  // after the wrapper's rings
+      const cl_uint index = cl_uint(invocation.direct ? i : i + 1);  // after a wrapper's rings
       switch (arg.kind) {
         case KernelArg::Kind::buffer: {
           cl_mem buffer = buffer_for(device, arg.buffer);
@@ -477,17 +497,26 @@ class SdkPoclBackend final : public KernelBackend {
 
   // The work-groups running now, and whether a launch is unfinished; nullopt when that is not
   // known (an NDRange running, a kernel about to start). A launch behind an unfinished one on
-  // its queue has not started.
+  // its queue, or in a phase after an unfinished launch's (its wait list), has not started.
   bool live_work_groups(Snapshot& s) const {
-    std::set<int> busy_queues;
+    std::vector<cl_int> statuses;
+    int earliest_unfinished_phase = std::numeric_limits<int>::max();
     for (const Invocation& invocation : run_->invocations) {
-      const cl_int status = status_of(invocation);
+      statuses.push_back(status_of(invocation));
+      if (!invocation.autorun && statuses.back() != CL_COMPLETE)
+        earliest_unfinished_phase = std::min(earliest_unfinished_phase, invocation.phase);
+    }
+    std::set<int> busy_queues;
+    for (size_t i = 0; i < run_->invocations.size(); ++i) {
+      const Invocation& invocation = run_->invocations[i];
+      const cl_int status = statuses[i];
       if (status == CL_COMPLETE) continue;
       if (status < 0) return false;
       if (status == CL_RUNNING) {
         if (!invocation.known_contexts) return false;
         s.live += invocation.spinning;
-      } else if (invocation.autorun || !busy_queues.count(invocation.queue)) {
+      } else if (invocation.autorun || !(busy_queues.count(invocation.queue) ||
+                                         invocation.phase > earliest_unfinished_phase)) {
         return false;
       }
       if (!invocation.autorun) {
@@ -569,8 +598,8 @@ class SdkPoclBackend final : public KernelBackend {
               return;
             }
             if (s->launches_running) {
-              const std::string message =
-                  "deadlock: every live kernel is blocked" + blocked_operations();
+              const std::string message = "deadlock: every live kernel is blocked" +
+                                          blocked_operations() + waiting_launches();
               stop(stop_grace);
               throw runtime::DeadlockError(message);
             }
@@ -600,6 +629,21 @@ class SdkPoclBackend final : public KernelBackend {
       }
       std::this_thread::sleep_for(poll_interval);
     }
+  }
+
+  // One line per launch that has not started: it waits for a blocked one.
+  std::string waiting_launches() const {
+    std::string text;
+    for (const Invocation& invocation : run_->invocations) {
+      if (invocation.autorun) continue;
+      const cl_int status = status_of(invocation);
+      if (status != CL_QUEUED && status != CL_SUBMITTED) continue;
+      text += fmt::format(
+          "\n  {} not started: launched after a wait for, or on the queue of, a "
+          "blocked launch",
+          invocation.name);
+    }
+    return text;
   }
 
   // One line per ring operation waiting now.

@@ -73,14 +73,29 @@ std::string pocl_autorun_wrapper(const std::string& kernel) { return "__tf_autor
 std::string pocl_launch_wrapper(const std::string& kernel) { return "__tf_launch_" + kernel; }
 
 PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
-                                           const model::SdkProgram& program) {
+                                           const model::SdkModule& module) {
   const auto prelude = threefold_source_dir() / "host" / "pocl" / "sdk_pocl_prelude.h";
   const auto file = std::filesystem::absolute(source.file);
+  const std::string* rewritten = nullptr;
+  for (const auto& [path, text] : module.rewritten_files) {
+    if (std::filesystem::weakly_canonical(path) == std::filesystem::weakly_canonical(file)) {
+      rewritten = &text;
+      continue;
+    }
+    throw std::invalid_argument(fmt::format(
+        "pocl: {}: a __local array declared in a helper function of an included file, not "
+        "supported on the pocl target (only the kernel file's own helpers are)",
+        std::filesystem::path(path).filename().string()));
+  }
   PoclProgramSource result;
-  result.text = fmt::format("#include \"{}\"\n#include \"{}\"\n",
-                            checked(prelude.string(), "the prelude's path"),
-                            checked(file.string(), "the kernel file's path"));
-  result.text += epilogue(program);
+  result.text = fmt::format("#include \"{}\"\n", checked(prelude.string(), "the prelude's path"));
+  if (rewritten)
+    result.text += fmt::format("#line 1 \"{}\"\n{}\n",
+                               checked(file.string(), "the kernel file's path"), *rewritten);
+  else
+    result.text +=
+        fmt::format("#include \"{}\"\n", checked(file.string(), "the kernel file's path"));
+  result.text += epilogue(module.program);
   // -w: PoCL's clang would print "N warnings generated." on stderr (the SDK's attributes and
   // pragmas it does not know), and only when the program is not in PoCL's cache.
   result.options = "-cl-std=CL2.0 -w";

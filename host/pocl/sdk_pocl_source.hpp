@@ -5,6 +5,10 @@
 //   #include "<the user's file>"                           unmodified
 //   <epilogue generated from the front end's SdkProgram>
 //
+// except that a file in which the front end made a helper function's __local arrays static
+// __global (aoc inlines helpers; clang refuses __local outside a kernel) is given as that text,
+// after a #line naming the file, so diagnostics and __LINE__ stay the user's.
+//
 // The epilogue defines __tf_channel_index (a channel element's address to its ring: the
 // channels' elements in declaration order, ring 0 first) and the kernels the host enqueues: per
 // kernel a wrapper taking the run's rings as an extra first argument (PoCL builds each kernel
@@ -25,9 +29,9 @@ struct PoclProgramSource {
 };
 
 // Throws std::invalid_argument for what OpenCL build options cannot carry (a path or a define
-// with white space or a quote).
+// with white space or a quote), and for a rewritten file other than the main one.
 PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
-                                           const model::SdkProgram& program);
+                                           const model::SdkModule& module);
 
 std::string pocl_launch_wrapper(const std::string& kernel);   // "__tf_launch_<kernel>"
 std::string pocl_autorun_wrapper(const std::string& kernel);  // "__tf_autorun_<kernel>"

@@ -32,7 +32,6 @@ void write_trampoline(void* channel, Int4 value, int site) {
   active_sim->kernel_write(channel, value, site);
 }
 
-
 enum KernelState { idle = 0, running = 1, stalled_read = 2, stalled_write = 3 };
 
 constexpr size_t kernel_stack_bytes = size_t(8) << 20;
@@ -131,8 +130,8 @@ void CycleSim::attach(const std::shared_ptr<NativeModule>& native) {
     }
   }
   attach_module(native, std::move(sites), [](const std::string& name) { return name; });
-  native->function<void(Int4 (*)(void*, int), void (*)(void*, Int4, int))>(
-      "tf_model_bind_runtime")(read_trampoline, write_trampoline);
+  native->function<void(Int4(*)(void*, int), void (*)(void*, Int4, int))>("tf_model_bind_runtime")(
+      read_trampoline, write_trampoline);
 }
 
 void CycleSim::attach_module(const std::shared_ptr<NativeModule>& native,
@@ -660,7 +659,11 @@ void CycleSim::report_deadlock() {
     b.waits_for = other.empty() ? "nobody" : fmt::format("{}", fmt::join(other, ", "));
     if (other.size() == 1) {
       const auto o = kernels_.find(*other.begin());
-      b.waits_for_finished = o != kernels_.end() && !o->second->live;
+      if (o != kernels_.end() && !o->second->live) {
+        const bool ran = o->second->stats.invocations > 0;
+        b.waits_for_finished = ran;
+        b.waits_for_unlaunched = !ran;
+      }
       waits_for[name] = *other.begin();
     }
     blocked.push_back(b);
@@ -668,10 +671,11 @@ void CycleSim::report_deadlock() {
   std::string text = fmt::format("deadlock at cycle {} ({:.3f} us): every live kernel is blocked\n",
                                  cycle, double(cycle) / options_.clock_mhz);
   for (const BlockedCall& b : blocked)
-    text +=
-        fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n", b.waiter,
-                    b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
-                    b.waits_for_finished ? " (which has finished: is an end packet missing?)" : "");
+    text += fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n",
+                        b.waiter, b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
+                        b.waits_for_finished ? " (which has finished: is an end packet missing?)"
+                        : b.waits_for_unlaunched ? " (not launched: the host launches it later)"
+                                                 : "");
   if (host_blocked_) {
     text += fmt::format("  host waiting for {}\n", host_blocked_on_);
     blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});
@@ -679,7 +683,7 @@ void CycleSim::report_deadlock() {
   const std::vector<std::string> loop = wait_for_cycle(blocked, waits_for);
   text += loop.empty()
               ? "no wait-for cycle among the kernels: a blocked kernel waits for one that has "
-                "finished\n"
+                "finished or has not been launched\n"
               : fmt::format("wait-for cycle: {}\n", fmt::join(loop, " -> "));
   // End the blocked processes by unwinding them, so the next simulation starts clean.
   aborting_ = true;

@@ -71,9 +71,10 @@ struct BlockedCall {
   std::string operation;  // "read" / "write" / "completion of K"
   std::string channel;
   int fill = 0, depth = 0;
-  std::string location;   // kernel source file:line of the call
-  std::string waits_for;  // the kernel (or "host") at the other end
-  bool waits_for_finished = false;
+  std::string location;               // kernel source file:line of the call
+  std::string waits_for;              // the kernel (or "host") at the other end
+  bool waits_for_finished = false;    // the other end has run and ended
+  bool waits_for_unlaunched = false;  // the other end has not been launched (yet)
 };
 
 class DeadlockError : public std::runtime_error {

@@ -631,6 +631,7 @@ SdkModule compile_sdk_source(const SdkSource& given) {
   result.module = std::move(attempt.module);
   result.program = std::move(attempt.program);
   result.warnings = attempt.diagnostics;
+  result.rewritten_files = std::move(replaced);
   lower_channel_calls(*result.module, result.program);
   return result;
 }

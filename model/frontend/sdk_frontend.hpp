@@ -37,6 +37,9 @@ struct SdkModule {
   std::unique_ptr<llvm::Module> module;
   SdkProgram program;
   std::string warnings;  // clang's warnings, compiler-style (empty when clean)
+  // The files compiled as rewritten text instead of their own (a helper function's __local
+  // arrays made static __global), by the path clang was given; empty for most files.
+  std::map<std::string, std::string> rewritten_files;
   SdkModule();
   SdkModule(SdkModule&&) noexcept;
   SdkModule& operator=(SdkModule&&) noexcept;
