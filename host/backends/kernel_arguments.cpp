@@ -37,4 +37,22 @@ NativeArguments::NativeArguments(const std::vector<KernelArg>& args,
   }
 }
 
+void NativeLaunchQueue::add(const KernelLaunch& launch, Entry* entry,
+                            const std::function<void*(const std::string&)>& pipe_address) {
+  if (launch.range)
+    throw std::logic_error(fmt::format(
+        "an NDRange launch of the portability-header kernel {} is not available (its kernels are "
+        "single work-items)",
+        launch.kernel));
+  pending_.emplace_back(entry, std::make_unique<NativeArguments>(launch.args, pipe_address));
+}
+
+void NativeLaunchQueue::run_all() {
+  while (!pending_.empty()) {
+    auto [entry, args] = std::move(pending_.front());
+    pending_.pop_front();
+    entry(args->pointers());
+  }
+}
+
 }  // namespace threefold

@@ -3,6 +3,7 @@
 // (`tf_launch.<kernel>(void** args)`, golden C++'s `tf_launch_<kernel>`: args[i] points at
 // parameter i's value), shared by every backend that runs native kernel code in this process.
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -27,6 +28,21 @@ class NativeArguments {
   std::vector<Slot> slots_;
   std::vector<std::unique_ptr<std::byte[]>> locals_;  // one __local buffer per argument
   std::vector<void*> pointers_;
+};
+
+// The launches a portability-header build has been given and not run yet, run in launch order
+// at run_all() (the seam's queues are in order; these builds run one kernel at a time, in
+// dataflow order).
+class NativeLaunchQueue {
+ public:
+  using Entry = void(void**);
+  // Refuses an NDRange launch: the portability header's kernels are single work-items.
+  void add(const KernelLaunch& launch, Entry* entry,
+           const std::function<void*(const std::string&)>& pipe_address);
+  void run_all();
+
+ private:
+  std::deque<std::pair<Entry*, std::unique_ptr<NativeArguments>>> pending_;
 };
 
 }  // namespace threefold

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <deque>
 #include <stdexcept>
 
 #include "backends/kernel_arguments.hpp"
@@ -23,23 +22,13 @@ class GoldenBackend final : public KernelBackend {
   }
 
   void launch(const KernelLaunch& launch) override {
-    if (launch.range) throw_unsupported("an NDRange launch of a portability-header kernel");
-    using Entry = void(void**);
-    auto* entry = library_->function<Entry>(("tf_launch_" + launch.kernel).c_str());
-    auto args = std::make_shared<NativeArguments>(launch.args, [this](const std::string& name) {
-      return static_cast<void*>(&pipe(name).bytes);
-    });
-    pending_.push_back([entry, args] { entry(args->pointers()); });
+    launches_.add(
+        launch,
+        library_->function<NativeLaunchQueue::Entry>(("tf_launch_" + launch.kernel).c_str()),
+        [this](const std::string& name) { return static_cast<void*>(&pipe(name).bytes); });
   }
 
-  void finish() override {
-    // In launch order: the seam's queues are in order and the golden build has no concurrency.
-    while (!pending_.empty()) {
-      auto run = std::move(pending_.front());
-      pending_.pop_front();
-      run();
-    }
-  }
+  void finish() override { launches_.run_all(); }
 
   void write_stream_value(const std::string& name, std::span<const std::byte> value) override {
     auto& bytes = pipe(name).bytes.bytes;
@@ -95,7 +84,7 @@ class GoldenBackend final : public KernelBackend {
 
   std::shared_ptr<SharedObject> library_;
   std::map<std::string, Pipe> pipes_;
-  std::deque<std::function<void()>> pending_;
+  NativeLaunchQueue launches_;
 };
 
 }  // namespace

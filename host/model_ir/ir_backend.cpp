@@ -4,7 +4,6 @@
 
 #include <cstring>
 #include <deque>
-#include <functional>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -53,6 +52,7 @@ class IrBackend final : public KernelBackend {
                                    program.defines, NativeBuild::untimed)) {
     module_->function<void(Int4(*)(Channel*, int), void (*)(Channel*, Int4, int))>(
         "tf_model_bind_runtime")(read_channel, write_channel);
+    channels() = {};  // nothing of an earlier run that failed part way
   }
 
   void bind_stream(const HostStream& stream) override {
@@ -64,20 +64,13 @@ class IrBackend final : public KernelBackend {
   }
 
   void launch(const KernelLaunch& launch) override {
-    if (launch.range) throw_unsupported("an NDRange launch of a portability-header kernel");
-    using Entry = void(void**);
-    auto* entry = module_->function<Entry>(("tf_launch." + launch.kernel).c_str());
-    auto args = std::make_shared<NativeArguments>(
-        launch.args, [this](const std::string& name) { return pipe(name).address(); });
-    pending_.push_back([entry, args] { entry(args->pointers()); });
+    launches_.add(
+        launch, module_->function<NativeLaunchQueue::Entry>(("tf_launch." + launch.kernel).c_str()),
+        [this](const std::string& name) { return pipe(name).address(); });
   }
 
   void finish() override {
-    while (!pending_.empty()) {
-      auto run = std::move(pending_.front());
-      pending_.pop_front();
-      run();
-    }
+    launches_.run_all();
     if (!channels().error.empty()) {
       const std::string error = std::exchange(channels().error, "");
       throw std::runtime_error("ir: " + error);
@@ -134,7 +127,7 @@ class IrBackend final : public KernelBackend {
 
   std::shared_ptr<NativeModule> module_;
   std::map<std::string, std::unique_ptr<Pipe>> pipes_;
-  std::deque<std::function<void()>> pending_;
+  NativeLaunchQueue launches_;
 };
 
 }  // namespace
