@@ -181,6 +181,10 @@ check_golden(check_two_writers 1 check ${sdk_kernels}/two_writers.cl)
 check_golden(check_dynamic_index 1 check ${sdk_kernels}/dynamic_index.cl)
 check_golden(check_syntax_error 1 check ${sdk_kernels}/syntax_error.cl)
 check_golden(check_hdl_function 1 check ${sdk_kernels}/hdl_function.cl)
+check_golden(check_hdl_function_modelled 0 check ${sdk_kernels}/hdl_function.cl
+             --c-model ${sdk_kernels}/my_rtl_popcount_model.cl)
+check_golden(estimate_hdl_function_modelled 0 estimate ${sdk_kernels}/hdl_function.cl
+             --c-model ${sdk_kernels}/my_rtl_popcount_model.cl --brief)
 check_golden(check_missing_file 1 check ${sdk_kernels}/no_such_kernel.cl)
 check_golden(check_bad_define 2 check ${sdk_kernels}/compute_units.cl -D =3)
 
@@ -210,12 +214,13 @@ function(testbench_golden name status)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
              host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units
-             dialect local_channel_groups local_channel_one_group)
+             dialect local_channel_groups local_channel_one_group hdl_function)
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
 testbench_golden(wait_deadlock 4)
 testbench_golden(syntax_error 1)
+testbench_golden(hdl_function_unmodelled 1)
 testbench_golden(argument_mismatch 1)
 testbench_golden(two_writers 1)
 # ---- begin: users' kernels on pocl (host/pocl/sdk_pocl_backend.hpp) ---------------------------
@@ -233,7 +238,7 @@ function(testbench_pocl_golden name status)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer host_pipe_loopback ii_two
              vector_channels wait_between_launches ndrange_compute_units_reverse
-             local_barrier_wg16 local_barrier_wg64 local_channel_one_group dialect)
+             local_barrier_wg16 local_barrier_wg64 local_channel_one_group dialect hdl_function)
   testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
 endforeach()
 # Refused on pocl, exit 1 with the reason: get_compute_id() in an NDRange launch; a kernel with

@@ -38,6 +38,8 @@ void run_check(const CheckOptions& options) {
              program.channels.size(), program.channels.size() == 1 ? "" : "s");
   for (const model::KernelInfo& k : program.kernels)
     fmt::print("  kernel  {:<24} {} ({})\n", k.name, k.location.str(), kernel_kind(k));
+  for (const model::ExternalFunction& f : program.modelled_functions)
+    fmt::print("  C model {:<24} {} (an HDL library function)\n", f.name, f.location.str());
   for (const model::ChannelInfo& c : program.channels) {
     std::string shape = c.name;
     for (uint64_t e : c.extents) shape += fmt::format("[{}]", e);
@@ -50,14 +52,8 @@ void run_check(const CheckOptions& options) {
     fmt::print("  {:<24} {:<20} {:<16} {}{}\n", u.kernel, u.operation, u.channel, u.location,
                u.host_pipe ? " (host pipe)" : "");
   std::vector<model::CheckFinding> findings = graph.findings;
-  // On the board, a function declared but defined nowhere is an HDL library function.
-  for (const model::ExternalFunction& f : program.external_functions)
-    findings.push_back(
-        {model::CheckFinding::Severity::error,
-         fmt::format("{}: {} is declared but defined nowhere: an HDL library function (an RTL "
-                     "block with an OpenCL declaration) needs a C model, and C models are not "
-                     "supported yet",
-                     f.location.str(), f.name)});
+  for (const std::string& message : model::missing_c_models(program))
+    findings.push_back({model::CheckFinding::Severity::error, message});
   size_t errors = 0, warnings = 0;
   for (const model::CheckFinding& f : findings) {
     const bool is_error = f.severity == model::CheckFinding::Severity::error;

@@ -65,16 +65,15 @@ void show_trial(const std::map<std::string, int>& depths, int& trial_number) {
 
 void run_testbench_depths(DepthsArgs& args) {
   testbench::Testbench tb = testbench::read_testbench(args.testbench);
-  const model::SdkModule parsed =
-      model::compile_sdk_source({tb.kernel_files.front(), tb.defines, tb.include_dirs});
+  const model::SdkModule parsed = model::compile_sdk_source(tb.source());
   testbench::check_against_program(tb, parsed.program);
   const bool progress = isatty(STDERR_FILENO);
   int trial_number = 0;
-  const auto found = testbench::search_testbench_depths(
-      tb, parsed.program, args.max_depth, args.fraction,
-      [&](const std::map<std::string, int>& depths) {
-        if (progress) show_trial(depths, trial_number);
-      });
+  const auto found =
+      testbench::search_testbench_depths(tb, parsed.program, args.max_depth, args.fraction,
+                                         [&](const std::map<std::string, int>& depths) {
+                                           if (progress) show_trial(depths, trial_number);
+                                         });
   if (progress) fmt::print(stderr, "{:60}\r", "");
   fmt::print("threefold depths: testbench {}, {} channel{}\n", args.testbench.filename().string(),
              found.declared.size(), found.declared.size() == 1 ? "" : "s");

@@ -17,6 +17,7 @@ namespace {
 struct EstimateArgs {
   std::filesystem::path kernel_file;  // a user's kernel file instead of --design
   std::vector<std::filesystem::path> include_dirs;
+  std::vector<std::filesystem::path> c_models;
   std::string design = "all";
   RunSpec spec;
   std::string cost_model = "stratixv";
@@ -193,6 +194,16 @@ std::vector<std::string> unpriced(const model::SdkProgram& program) {
                       "the global interconnect is not priced",
                       k.name, k.location.str(), k.total_compute_units(), k.total_compute_units()));
   }
+  for (const model::ExternalFunction& f : program.external_functions)
+    notes.push_back(fmt::format(
+        "{} ({}): an HDL library function without a C model: its calls are priced as nothing "
+        "(the RTL's resources and latency are in its library, which threefold does not read)",
+        f.name, f.location.str()));
+  for (const model::ExternalFunction& f : program.modelled_functions)
+    notes.push_back(fmt::format(
+        "{} ({}): an HDL library function priced from its C model as if it were OpenCL code "
+        "(the RTL's own resources and latency are in its library, which threefold does not read)",
+        f.name, f.location.str()));
   for (const model::LoopPragma& p : program.loop_pragmas)
     if (p.name != "ii" && p.name != "ivdep")
       notes.push_back(fmt::format("#pragma {} at {}: recorded on its loop, not priced", p.name,
@@ -205,7 +216,8 @@ std::vector<std::string> unpriced(const model::SdkProgram& program) {
 }
 
 void run_kernel_file_estimate(const EstimateArgs& args) {
-  model::SdkSource source{args.kernel_file, args.spec.config.extra_defines, args.include_dirs};
+  model::SdkSource source{args.kernel_file, args.spec.config.extra_defines, args.include_dirs,
+                          args.c_models};
   model::SdkModule module = compile_kernel_file(source);
   const DesignEstimate estimate =
       model::estimate_sdk_module(args.kernel_file.stem().string(), *module.module, args.cost_model);
@@ -233,7 +245,8 @@ void run_estimate(const EstimateArgs& args) {
   std::vector<DesignEstimate> estimates;
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
-    estimates.push_back(model::estimate_design(design, args.spec.config.defines(), args.cost_model));
+    estimates.push_back(
+        model::estimate_design(design, args.spec.config.defines(), args.cost_model));
     print_design(estimates.back(), args.brief);
     fmt::print("\n");
     json.push_back(to_json(estimates.back()));
@@ -271,6 +284,15 @@ void add_estimate_command(CLI::App& app) {
          "With a kernel file: a folder to search for #include files (repeatable)")
       ->allow_extra_args(false)
       ->type_name("DIR");
+  cmd->add_option_function<std::vector<std::string>>(
+         "--c-model",
+         [args](const std::vector<std::string>& files) {
+           for (const std::string& f : files) args->c_models.emplace_back(f);
+         },
+         "With a kernel file: an OpenCL C file defining an HDL library function the kernel only "
+         "declares (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("FILE");
   cmd->add_option("--design", args->design, "A design, or all")
       ->check(CLI::IsMember(design_names({"all"})))
       ->default_str("all");

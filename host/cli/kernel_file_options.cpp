@@ -35,6 +35,16 @@ void add_kernel_file_options(CLI::App& command, model::SdkSource& source) {
           "A folder to search for #include files (repeatable; the kernel's folder comes first)")
       ->allow_extra_args(false)
       ->type_name("DIR");
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--c-model",
+          [&source](const std::vector<std::string>& items) {
+            for (const std::string& item : items) source.c_models.emplace_back(item);
+          },
+          "An OpenCL C file defining an HDL library function the kernel only declares (the C "
+          "model an SDK library ships for emulation; repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("FILE");
 }
 
 model::SdkModule compile_kernel_file(const model::SdkSource& source) {

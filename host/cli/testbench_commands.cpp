@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli/commands.hpp"
 #include "cycle/cycle_sim.hpp"
-#include "file/testbench_file.hpp"
 #include "estimator/channel_graph.hpp"
+#include "file/testbench_file.hpp"
 #include "frontend/sdk_frontend.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "golden/sdk_golden_backend.hpp"
@@ -35,11 +35,12 @@ using testbench::VerifyStatus;
 
 std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Testbench& tb,
                                             const TestbenchCommand& command) {
-  const model::SdkSource source{tb.kernel_files.front(), tb.defines, tb.include_dirs};
+  const model::SdkSource source = tb.source();
   if (target == "golden" || target == "ir")
     return make_sdk_thread_backend(source, target == "ir",
                                    std::chrono::milliseconds(command.timeout_s * 1000));
-  if (target == "model") return make_sdk_model_backend(source, {command.clock_mhz, tb.depths, command.max_cycles});
+  if (target == "model")
+    return make_sdk_model_backend(source, {command.clock_mhz, tb.depths, command.max_cycles});
   if (target == "pocl")
     return make_sdk_pocl_backend(source, std::chrono::milliseconds(command.timeout_s * 1000));
   throw std::invalid_argument(
@@ -52,7 +53,9 @@ void refuse_what_check_refuses(const model::SdkSource& source) {
   model::SdkModule module = model::compile_sdk_source(source);
   model::prepare_for_hls(module);
   const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
-  if (!graph.has_errors()) return;
+  const std::vector<std::string> unmodelled = model::missing_c_models(module.program);
+  if (!graph.has_errors() && unmodelled.empty()) return;
+  for (const std::string& message : unmodelled) fmt::print(stderr, "error: {}\n", message);
   std::set<std::string> printed;
   for (const model::CheckFinding& f : graph.findings)
     if (f.severity == model::CheckFinding::Severity::error && printed.insert(f.message).second)
@@ -79,7 +82,7 @@ void add_testbench_options(CLI::App& command, TestbenchCommand& options, const s
 
 void run_testbench_command(const TestbenchCommand& command, bool verify) {
   Testbench tb = testbench::read_testbench(command.testbench);
-  const model::SdkSource source{tb.kernel_files.front(), tb.defines, tb.include_dirs};
+  const model::SdkSource source = tb.source();
   const model::SdkModule parsed = model::compile_sdk_source(source);
   testbench::check_against_program(tb, parsed.program);
   refuse_what_check_refuses(source);
@@ -88,7 +91,8 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
              tb.kernel_files.front().filename().string());
 
   std::vector<TestbenchRun> runs;
-  nlohmann::json json = {{"testbench", command.testbench.string()}, {"targets", nlohmann::json::array()}};
+  nlohmann::json json = {{"testbench", command.testbench.string()},
+                         {"targets", nlohmann::json::array()}};
   for (const std::string& target : command.targets) {
     std::unique_ptr<KernelBackend> backend = make_backend(target, tb, command);
     TestbenchRun run;
@@ -129,8 +133,8 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
     }
     for (const std::string& name : tb.compare) {
       const auto& bytes = run.buffers.at(name);
-      const uint64_t hash = content_hash(
-          std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+      const uint64_t hash =
+          content_hash(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
       fmt::print("  buffer {:<11} {} bytes, hash {:016x}\n", name, bytes.size(), hash);
       target_json["buffers"][name] = fmt::format("{:016x}", hash);
     }

@@ -89,6 +89,8 @@ PoclProgramSource make_pocl_program_source(const model::SdkSource& source,
   }
   PoclProgramSource result;
   result.text = fmt::format("#include \"{}\"\n", checked(prelude.string(), "the prelude's path"));
+  for (const std::string& model : module.program.c_models)
+    result.text += fmt::format("#include \"{}\"\n", checked(model, "the C model's path"));
   if (rewritten)
     result.text += fmt::format("#line 1 \"{}\"\n{}\n",
                                checked(file.string(), "the kernel file's path"), *rewritten);

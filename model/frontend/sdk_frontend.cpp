@@ -286,6 +286,13 @@ class ProgramCollector : public clang::ASTConsumer,
   bool VisitFunctionDecl(clang::FunctionDecl* f) {
     const auto& sm = context_->getSourceManager();
     if (in_system_or_prelude(f->getLocation())) return true;
+    if (f->doesThisDeclarationHaveABody() && in_c_model(f->getLocation())) {
+      if (f->hasAttr<clang::OpenCLKernelAttr>())
+        fail(f->getLocation(), "a C model defines HDL library functions, not kernels");
+      program_->modelled_functions.push_back(
+          {f->getNameAsString(), location_of(sm, f->getLocation())});
+      return true;
+    }
     if (f->hasAttr<clang::OpenCLKernelAttr>() && f->doesThisDeclarationHaveABody()) {
       program_->kernels.push_back(kernel_info(*f));
     } else if (!f->isDefined() && f->isUsed() && !f->getBuiltinID()) {
@@ -325,6 +332,14 @@ class ProgramCollector : public clang::ASTConsumer,
     if (p.isInvalid()) return true;
     const llvm::StringRef file = p.getFilename();
     return file == prelude_path || file.endswith("opencl-c.h") || file.endswith("opencl-c-base.h");
+  }
+
+  bool in_c_model(clang::SourceLocation loc) const {
+    const auto& sm = context_->getSourceManager();
+    const clang::PresumedLoc p = sm.getPresumedLoc(sm.getFileLoc(loc));
+    if (p.isInvalid()) return false;
+    return std::find(program_->c_models.begin(), program_->c_models.end(), p.getFilename()) !=
+           program_->c_models.end();
   }
 
   std::optional<int64_t> integer(const clang::Expr* e) const {
@@ -501,6 +516,9 @@ Attempt compile_once(const SdkSource& source,
   Attempt attempt;
   attempt.context = std::make_unique<llvm::LLVMContext>();
   attempt.program.source = source.file;
+  for (const auto& model : source.c_models)
+    attempt.program.c_models.push_back(
+        std::filesystem::absolute(model).lexically_normal().string());
   llvm::raw_string_ostream out(attempt.diagnostics);
   clang::CompilerInstance ci;
   llvm::IntrusiveRefCntPtr<clang::DiagnosticOptions> diag_options = new clang::DiagnosticOptions;
@@ -531,6 +549,10 @@ Attempt compile_once(const SdkSource& source,
                                    prelude_path};
   for (const auto& [name, value] : source.defines)
     args.push_back(value.empty() ? "-D" + name : "-D" + name + "=" + value);
+  for (const std::string& model : attempt.program.c_models) {
+    args.push_back("-include");
+    args.push_back(model);
+  }
   args.push_back("-I" + source.file.parent_path().string());
   for (const auto& dir : source.include_dirs) args.push_back("-I" + dir.string());
   args.push_back(source.file.string());
@@ -613,6 +635,9 @@ SdkModule compile_sdk_source(const SdkSource& given) {
   if (!source.file.has_parent_path()) source.file = std::filesystem::path(".") / source.file;
   if (!std::filesystem::exists(source.file))
     throw FrontendError(fmt::format("{}: no such kernel file", given.file.string()));
+  for (const auto& model : source.c_models)
+    if (!std::filesystem::is_regular_file(model))
+      throw FrontendError(fmt::format("{}: no such C model file", model.string()));
   std::map<std::string, std::string> replaced;
   Attempt attempt = compile_once(source, replaced);
   if (attempt.failed && !attempt.helper_locals.empty() &&
@@ -634,6 +659,17 @@ SdkModule compile_sdk_source(const SdkSource& given) {
   result.rewritten_files = std::move(replaced);
   lower_channel_calls(*result.module, result.program);
   return result;
+}
+
+std::vector<std::string> missing_c_models(const SdkProgram& program) {
+  std::vector<std::string> messages;
+  for (const ExternalFunction& f : program.external_functions)
+    messages.push_back(fmt::format(
+        "{}: {} is declared but defined nowhere: an HDL library function (an RTL block with an "
+        "OpenCL declaration) runs here only from its C model, an OpenCL C file defining it "
+        "(--c-model FILE, or c_models: in a testbench file)",
+        f.location.str(), f.name));
+  return messages;
 }
 
 }  // namespace threefold::model

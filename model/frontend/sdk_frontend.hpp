@@ -23,6 +23,9 @@ struct SdkSource {
   std::filesystem::path file;
   std::map<std::string, std::string> defines;  // -D NAME=VALUE as aoc takes them
   std::vector<std::filesystem::path> include_dirs;
+  // OpenCL C files that define HDL library functions the kernel only declares (the C models an
+  // SDK library ships for emulation), compiled before the kernel file in this order.
+  std::vector<std::filesystem::path> c_models;
 };
 
 // A syntax or type error, or a construct not supported yet: `what()` is the compiler-style
@@ -48,5 +51,9 @@ struct SdkModule {
 
 // Parses and lowers `source`; throws FrontendError on any error in the user's file.
 SdkModule compile_sdk_source(const SdkSource& source);
+
+// One message per function the kernel calls and nothing defines: on the board an HDL library
+// function, which a build here can run only from its C model (SdkSource::c_models).
+std::vector<std::string> missing_c_models(const SdkProgram& program);
 
 }  // namespace threefold::model

@@ -82,7 +82,9 @@ struct SdkProgram {
   std::vector<ChannelInfo> channels;
   std::vector<LoopPragma> loop_pragmas;
   std::vector<MemoryAttributes> memories;
-  std::vector<ExternalFunction> external_functions;
+  std::vector<ExternalFunction> external_functions;  // declared, used, defined nowhere
+  std::vector<std::string> c_models;                 // the C model files, absolute
+  std::vector<ExternalFunction> modelled_functions;  // the functions the C models define
   const KernelInfo* kernel(const std::string& name) const;
   const ChannelInfo* channel(const std::string& name) const;
 };

@@ -5,6 +5,8 @@
 //   defines: {NAME: VALUE, ...}  -D NAME=VALUE, values kept as written; or a list [A, B=2]
 //                                (a bare NAME, or an empty value, defines NAME as 1)
 //   include_dirs: [DIR, ...]
+//   c_models: [FILE, ...]        OpenCL C files defining HDL library functions the kernel only
+//                                declares (their C models), compiled before the kernel file
 //   buffers:                     NAME: {type: T, count: N, fill: F}; NAME a C identifier;
 //                                T char uchar short ushort int uint long ulong float double,
 //                                optionally with a width 2 3 4 8 16 (a 3-vector takes 4 lanes);
@@ -69,6 +71,10 @@ std::string YamlPlace::str() const {
   return text;
 }
 
+model::SdkSource Testbench::source() const {
+  return {kernel_files.front(), defines, include_dirs, c_models};
+}
+
 const BufferSpec* Testbench::buffer(const std::string& name) const {
   for (const BufferSpec& b : buffers)
     if (b.name == name) return &b;
@@ -131,6 +137,20 @@ void read_include_dirs(const Reader& r, const Entry& section, Testbench& tb) {
   for (size_t i = 0; i < section.value.size(); ++i) {
     tb.include_dirs.push_back(r.resolve(
         r.text(section.value[i], fmt::format("{}[{}]", section.key, i), "a folder's path")));
+  }
+}
+
+void read_c_models(const Reader& r, const Entry& section, Testbench& tb) {
+  if (!section.value.IsSequence())
+    r.error(section,
+            fmt::format("expected a list of C model files, got {}", describe(section.value)));
+  for (size_t i = 0; i < section.value.size(); ++i) {
+    const std::string key = fmt::format("{}[{}]", section.key, i);
+    const std::filesystem::path file =
+        r.resolve(r.text(section.value[i], key, "a C model file's path"));
+    if (!std::filesystem::is_regular_file(file))
+      fail(r.place(section.value[i], key), fmt::format("{}: no such file", file.string()));
+    tb.c_models.push_back(file);
   }
 }
 
@@ -359,8 +379,8 @@ void read_depths(const Reader& r, const Entry& section, Testbench& tb) {
 
 Testbench read_document(const Reader& r, const YAML::Node& root) {
   static const std::vector<std::string> sections{
-      "kernel",      "kernels",  "defines", "include_dirs", "buffers", "host_pipes",
-      "io_channels", "launches", "compare", "expect",       "dump",    "depths"};
+      "kernel",      "kernels",  "defines", "include_dirs", "c_models", "buffers", "host_pipes",
+      "io_channels", "launches", "compare", "expect",       "dump",     "depths"};
   Testbench tb;
   tb.path = r.file();
   if (!root.IsMap())
@@ -375,6 +395,7 @@ Testbench read_document(const Reader& r, const YAML::Node& root) {
   };
   if (const Entry* e = section("defines")) read_defines(r, *e, tb);
   if (const Entry* e = section("include_dirs")) read_include_dirs(r, *e, tb);
+  if (const Entry* e = section("c_models")) read_c_models(r, *e, tb);
   if (const Entry* e = section("buffers")) read_buffers(r, *e, tb);
   if (const Entry* e = section("host_pipes")) tb.host_pipes = read_bindings(r, *e, tb, true);
   if (const Entry* e = section("io_channels")) tb.io_channels = read_bindings(r, *e, tb, false);

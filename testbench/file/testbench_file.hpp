@@ -14,6 +14,8 @@
 #include <variant>
 #include <vector>
 
+#include "frontend/sdk_frontend.hpp"
+
 namespace threefold::model {
 struct SdkProgram;
 }
@@ -141,6 +143,7 @@ struct Testbench {
   std::vector<std::filesystem::path> kernel_files;  // absolute; today exactly one
   std::map<std::string, std::string> defines;
   std::vector<std::filesystem::path> include_dirs;
+  std::vector<std::filesystem::path> c_models;  // absolute
   std::vector<BufferSpec> buffers;
   std::vector<StreamBinding> host_pipes;
   std::vector<StreamBinding> io_channels;
@@ -155,6 +158,7 @@ struct Testbench {
   std::map<std::string, int> depths;  // channel depth overrides for the model: "ch" or "ch[2]" -> N
   std::map<std::string, YamlPlace> depth_places;  // where each of `depths` was written
   const BufferSpec* buffer(const std::string& name) const;
+  model::SdkSource source() const;  // the kernel file with its defines, folders and C models
 };
 
 // Reads and checks the file's own structure: keys, types, references between sections (a

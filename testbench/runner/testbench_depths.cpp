@@ -13,9 +13,8 @@ namespace threefold::testbench {
 TestbenchDepths search_testbench_depths(
     Testbench& testbench, const model::SdkProgram& program, int max_depth, double fraction,
     const std::function<void(const std::map<std::string, int>&)>& on_trial) {
-  const auto native = std::make_shared<model::SdkNative>(model::build_sdk_native(
-      {testbench.kernel_files.front(), testbench.defines, testbench.include_dirs},
-      model::SdkBuild::timed));
+  const auto native = std::make_shared<model::SdkNative>(
+      model::build_sdk_native(testbench.source(), model::SdkBuild::timed));
   TestbenchDepths result;
   for (const model::ChannelInfo& c : program.channels)
     for (uint64_t i = 0; i < c.elements(); ++i)

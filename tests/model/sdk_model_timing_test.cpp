@@ -21,10 +21,9 @@ namespace {
 uint64_t model_cycles(const std::string& yaml) {
   const auto file = test::write_file("tb.yaml", yaml);
   testbench::Testbench tb = testbench::read_testbench(file);
-  const model::SdkModule parsed =
-      model::compile_sdk_source({tb.kernel_files.front(), tb.defines, tb.include_dirs});
+  const model::SdkModule parsed = model::compile_sdk_source(tb.source());
   testbench::check_against_program(tb, parsed.program);
-  auto backend = make_sdk_model_backend({tb.kernel_files.front(), tb.defines, tb.include_dirs}, {});
+  auto backend = make_sdk_model_backend(tb.source(), {});
   return testbench::run_testbench(tb, parsed.program, *backend, "model").result.cycles;
 }
 
@@ -64,7 +63,7 @@ TEST(SdkModelTiming, IiTwoLoopTakesTwoCyclesPerIteration) {
 
 TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
   const auto native =
-      model::build_sdk_native({kernel("local_barrier.cl"), {}, {}}, model::SdkBuild::timed);
+      model::build_sdk_native({kernel("local_barrier.cl"), {}, {}, {}}, model::SdkBuild::timed);
   const int latency = model::read_timing_table(*native.object)
                           .kernel("reverse_groups")
                           .straight_line_latency_cycles;
@@ -89,8 +88,8 @@ launches:
 }
 
 TEST(SdkModelTiming, NdRangeComputeUnitsShareTheWorkGroups) {
-  const auto native =
-      model::build_sdk_native({kernel("ndrange_compute_units.cl"), {}, {}}, model::SdkBuild::timed);
+  const auto native = model::build_sdk_native({kernel("ndrange_compute_units.cl"), {}, {}, {}},
+                                              model::SdkBuild::timed);
   const int latency = model::read_timing_table(*native.object)
                           .kernel("reverse_on_units.cu0")
                           .straight_line_latency_cycles;

@@ -20,7 +20,7 @@ std::filesystem::path sdk_kernel(const char* name) {
 }
 
 SdkModule compile(const char* name, std::map<std::string, std::string> defines = {}) {
-  return compile_sdk_source({sdk_kernel(name), std::move(defines), {}});
+  return compile_sdk_source({sdk_kernel(name), std::move(defines), {}, {}});
 }
 
 std::vector<std::string> uses_of(const ChannelGraph& graph, const std::string& kernel) {

@@ -384,17 +384,25 @@ TEST(ReadTestbenchErrors, MissingFileAndSyntaxError) {
 
 TEST(ReadTestbenchErrors, TopLevel) {
   EXPECT_EQ(read_error(""), "tb.yaml:1: empty file (a testbench names at least its kernel: FILE)");
-  EXPECT_EQ(
-      read_error("- kernel: k.cl\n"),
-      "tb.yaml:1: expected a map of sections (kernel, kernels, defines, include_dirs, "
-      "buffers, host_pipes, io_channels, launches, compare, expect, dump, depths), got a list");
+  EXPECT_EQ(read_error("- kernel: k.cl\n"),
+            "tb.yaml:1: expected a map of sections (kernel, kernels, defines, include_dirs, "
+            "c_models, buffers, host_pipes, io_channels, launches, compare, expect, dump, depths), "
+            "got a list");
   EXPECT_EQ(read_error("kernel: k.cl\nlaunch:\n  - kernel: k\n"),
             "tb.yaml:2: launch: unknown key (allowed: kernel, kernels, defines, include_dirs, "
-            "buffers, host_pipes, io_channels, launches, compare, expect, dump, depths)");
+            "c_models, buffers, host_pipes, io_channels, launches, compare, expect, dump, depths)");
   EXPECT_EQ(read_error("kernel: k.cl\nkernel: j.cl\n"),
             "tb.yaml:2: kernel: given twice (first on line 1)");
   EXPECT_EQ(read_error("kernel: k.cl\n---\nkernel: j.cl\n"),
             "tb.yaml:3: a testbench file holds one YAML document, this one has more");
+}
+
+TEST(ReadTestbenchErrors, CModels) {
+  EXPECT_EQ(read_error("kernel: k.cl\nc_models: model.cl\n"),
+            "tb.yaml:2: c_models: expected a list of C model files, got 'model.cl'");
+  const std::string missing = read_error("kernel: k.cl\nc_models: [no_such_model.cl]\n");
+  EXPECT_TRUE(missing.starts_with("tb.yaml:2: c_models[0]: ")) << missing;
+  EXPECT_TRUE(missing.ends_with("no_such_model.cl: no such file")) << missing;
 }
 
 TEST(ReadTestbenchErrors, KernelFiles) {
