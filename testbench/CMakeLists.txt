@@ -14,25 +14,23 @@ target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file
                       PRIVATE threefold_warnings)
 
 # The three-way testbench: every seed design on golden, pocl and the cycle model over the same
-# recordings, through `threefold verify` as a user runs it. Passing means bit-identical outputs
-# on every build; on the bundled scene the model must also give the paper's order of display
-# rates (simple < combined < channels).
+# recordings, through `threefold verify` as a user runs it. Passing is its exit status 0: every
+# build bit-identical (3 on a difference); on the bundled scene --expect-paper-order also needs
+# the model's display rates in the paper's order (simple < combined < channels; exit 6).
 function(threefold_testbench name)
-  cmake_parse_arguments(T "" "TIMEOUT;LABELS;PASS" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;LABELS" "ARGS" ${ARGN})
   add_test(NAME testbench/${name}
            COMMAND threefold verify --design all --targets golden,pocl,model ${T_ARGS})
   set_tests_properties(testbench/${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-                       FIXTURES_REQUIRED opencl PASS_REGULAR_EXPRESSION "${T_PASS}")
+                       FIXTURES_REQUIRED opencl)
 endfunction()
 
-set(identical "verdict: all builds bit-identical")
-threefold_testbench(three_way_nstlogo TIMEOUT 300 LABELS "model" PASS "${identical}"
+threefold_testbench(three_way_nstlogo TIMEOUT 300 LABELS "model"
   ARGS --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
-threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model" PASS "${identical}"
+threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model"
   ARGS ${THREEFOLD_STREAMS_DIR}/moving_persons.stereo.txt)
 threefold_testbench(three_way_bundled_scene TIMEOUT 1200 LABELS "model;slow"
-  PASS "holds in the model[^\n]*\n(.|\n)*${identical}"
-  ARGS ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
+  ARGS --expect-paper-order ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
 
 # RTL co-simulation (DESIGN 4.4): rtl/ verilated into SystemC modules, driven by the cycle model.
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})

@@ -98,8 +98,8 @@ set_tests_properties(cli/info_streams PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME cli/verify_targets_then_inputs
          COMMAND threefold verify --left-camera 1 --sensor 128x128 --design combined --targets golden,ir
                  ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
-set_tests_properties(cli/verify_targets_then_inputs PROPERTIES LABELS model TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "verdict: all builds bit-identical")
+# Exit status 0: every build bit-identical (3 on a difference).
+set_tests_properties(cli/verify_targets_then_inputs PROPERTIES LABELS model TIMEOUT 120)
 
 add_subdirectory(bench)
 if(THREEFOLD_FUZZ)
@@ -272,6 +272,10 @@ set(tb tests/testbenches)
 # The same deadlock found by the cycle model, naming both autorun kernels and their lines.
 testbench_command(sdk_autorun_deadlock_model 4 testbench_autorun_deadlock_model
                   run --testbench ${tb}/autorun_deadlock.yaml --target model)
+# --expect-paper-order without the designs it ranks: exit 6, not a pass.
+testbench_command(verify_paper_order_needs_the_designs 6 ""
+                  verify --design simple --targets golden,model --expect-paper-order
+                  --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
 # A wait before the launch that would feed the waited-for kernel: the model's report says the
 # writer has not been launched (not that it finished).
 testbench_command(sdk_wait_deadlock_model 4 testbench_wait_deadlock_model

@@ -14,6 +14,7 @@
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "estimator/cost_model.hpp"
+#include "runner/verdict.hpp"
 #include "stereo/evaluation.hpp"
 
 namespace threefold::cli {
@@ -29,6 +30,7 @@ struct VerifyArgs {
   ReadOptions read;
   TestbenchCommand testbench;
   bool targets_given = false;
+  bool expect_paper_order = false;
 };
 
 std::string show(const PixelEvent& e) {
@@ -74,11 +76,13 @@ struct Row {
 };
 
 // The model's display rates beside the paper's Table 1, with the ratios to `simple`.
-void print_paper_comparison(const std::vector<Row>& rows) {
+// Whether the model's rates rank the designs as the paper's Table 1 does; nullopt when the model
+// did not run simple, combined and channels.
+std::optional<bool> print_paper_comparison(const std::vector<Row>& rows) {
   std::map<std::string, double> modelled;
   for (const Row& row : rows)
     if (row.timing) modelled[row.design] = row.timing->display_rate();
-  if (modelled.empty()) return;
+  if (modelled.empty()) return std::nullopt;
   std::ifstream in(model::model_data_dir() / "paper_table1.json");
   const auto paper = nlohmann::json::parse(in).at("designs");
   fmt::print("modelled display rate beside the paper's Table 1 (disparity events per second):\n");
@@ -100,7 +104,9 @@ void print_paper_comparison(const std::vector<Row>& rows) {
         modelled["simple"] < modelled["combined"] && modelled["combined"] < modelled["channels"];
     fmt::print("  order simple < combined < channels (the paper's): {}\n",
                order ? "holds in the model" : "DOES NOT hold in the model");
+    return order;
   }
+  return std::nullopt;
 }
 
 void run_verify(VerifyArgs& args) {
@@ -218,7 +224,7 @@ void run_verify(VerifyArgs& args) {
                     {"timing", row.timing ? model::timing_report_json(*row.timing)
                                           : nlohmann::json(nullptr)}});
   }
-  print_paper_comparison(rows);
+  const std::optional<bool> paper_order = print_paper_comparison(rows);
   fmt::print("builds:\n");
   for (const Row& row : rows)
     if (row.target != "golden") fmt::print("  {:<10} {:<7} {}\n", row.design, row.target, row.mode);
@@ -228,7 +234,14 @@ void run_verify(VerifyArgs& args) {
   }
   fmt::print("{}\n", all_identical ? "verdict: all builds bit-identical"
                                    : "verdict: DIFFERENCES (see above)");
-  if (!all_identical) throw ExitStatus{3};
+  if (!all_identical) throw ExitStatus{int(testbench::VerifyStatus::different)};
+  if (args.expect_paper_order && paper_order != true) {
+    fmt::print(stderr, "threefold verify: {}\n",
+               paper_order ? "the model's display rates do not rank simple < combined < channels"
+                           : "--expect-paper-order needs the model among the targets and the "
+                             "designs simple, combined and channels");
+    throw ExitStatus{int(testbench::VerifyStatus::paper_order_differs)};
+  }
 }
 
 }  // namespace
@@ -240,7 +253,8 @@ void add_verify_command(CLI::App& app) {
       "Run a design (or all) on several builds over the same stereo recording and compare the\n"
       "device's events and the disparity events bit for bit; also compare with the software\n"
       "reference. Exit status 3 on any difference between builds (or a canonical-order design\n"
-      "that differs from the reference).\n"
+      "that differs from the reference); 6 with --expect-paper-order when the model does not\n"
+      "rank the designs as the paper does.\n"
       "Examples:\n"
       "With the model among the targets, its modelled display rates are printed beside the\n"
       "paper's Table 1.\n"
@@ -273,6 +287,9 @@ void add_verify_command(CLI::App& app) {
                   "from the reference")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "Also write the table as JSON");
+  cmd->add_flag("--expect-paper-order", args->expect_paper_order,
+                "Exit 6 unless the model's display rates rank simple < combined < channels, as "
+                "the paper's Table 1 does (needs the model and those designs)");
   add_testbench_options(*cmd, args->testbench,
                         "A testbench file: run its kernels on every target (default "
                         "golden,ir,model) and compare its buffers bit for bit (exit 3 on a "

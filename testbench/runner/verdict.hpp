@@ -8,9 +8,17 @@
 
 namespace threefold::testbench {
 
-// Exit statuses of `run --testbench`, `verify --testbench` and `depths --testbench` (usage
-// errors are 2, CLI11's).
-enum class VerifyStatus : int { identical = 0, error = 1, different = 3, deadlock = 4, timeout = 5 };
+// Exit statuses of `run --testbench`, `verify --testbench` and `depths --testbench`, and of
+// `verify` on the seed designs (usage errors are 2, CLI11's). paper_order_differs: with
+// --expect-paper-order, the model's display rates do not rank simple < combined < channels.
+enum class VerifyStatus : int {
+  identical = 0,
+  error = 1,
+  different = 3,
+  deadlock = 4,
+  timeout = 5,
+  paper_order_differs = 6
+};
 
 struct Verdict {
   // One line per differing buffer: "out[3] = 7 (golden) vs 9 (model)".
