@@ -1,7 +1,8 @@
 // The cycle model's timing of users' kernels, where the arithmetic predicts it exactly
 // (README, "Users' kernels on every build"): a `#pragma ii 2` loop takes 2 cycles per iteration;
 // an NDRange kernel's work-items enter its pipeline one per cycle and its latency is paid once
-// per barrier per work-group and once at the end; the host's wait between two launches puts the
+// per barrier per work-group and once at the end, and num_simd_work_items(N) issues N a cycle;
+// the host's wait between two launches puts the
 // second after the first.
 #include <gtest/gtest.h>
 
@@ -74,6 +75,29 @@ TEST(SdkModelTiming, NdRangeIssuesOneWorkItemPerCycleAndDrainsAtEachBarrier) {
     EXPECT_EQ(model_cycles(local_barrier(global, local)),
               uint64_t(global + (global / local + 1) * latency))
         << global << "/" << local;
+}
+
+std::string simd_scale(int global) {
+  return fmt::format(R"(kernel: {}
+buffers:
+  input: {{type: int, count: {}, fill: ramp}}
+  out:   {{type: int, count: {}}}
+launches:
+  - {{kernel: simd_scale, args: {{in: input, out: out, k: 3}}, global: [{}], local: [32]}}
+)",
+                     kernel("simd_scale.cl"), global, global, global);
+}
+
+TEST(SdkModelTiming, SimdKernelIssuesFourWorkItemsPerCycle) {
+  const auto native =
+      model::build_sdk_native({kernel("simd_scale.cl"), {}, {}, {}}, model::SdkBuild::timed);
+  const int latency =
+      model::read_timing_table(*native.object).kernel("simd_scale").straight_line_latency_cycles;
+  ASSERT_GT(latency, 0);
+  // num_simd_work_items(4): a quarter of the work-items' cycles, and one drain at the end (no
+  // barrier).
+  for (const int global : {128, 256, 1024})
+    EXPECT_EQ(model_cycles(simd_scale(global)), uint64_t(global / 4 + latency)) << global;
 }
 
 std::string reverse_on_units(int global) {
