@@ -295,6 +295,12 @@ testbench_command(sdk_out_of_bounds_golden 1 testbench_out_of_bounds_golden
                   run --testbench ${tb}/out_of_bounds.yaml --target golden)
 testbench_command(sdk_out_of_bounds_model 1 testbench_out_of_bounds_model
                   run --testbench ${tb}/out_of_bounds.yaml --target model)
+# The same through a helper function and a pointer into the buffer's middle: golden names the
+# helper (it keeps helpers as functions), the model the kernel it inlined it into.
+testbench_command(sdk_out_of_bounds_helper_golden 1 testbench_out_of_bounds_helper_golden
+                  run --testbench ${tb}/out_of_bounds_helper.yaml --target golden)
+testbench_command(sdk_out_of_bounds_helper_model 1 testbench_out_of_bounds_helper_model
+                  run --testbench ${tb}/out_of_bounds_helper.yaml --target model)
 
 threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/sdk_model_timing_test.cpp

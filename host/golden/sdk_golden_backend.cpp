@@ -46,7 +46,7 @@ class SdkThreadBackend final : public KernelBackend {
     runtime::clear_buffers();
     std::vector<runtime::AccessSite> access_sites;
     for (const model::SdkAccessSite& s : native_.access_sites)
-      access_sites.push_back({s.kernel, s.parameter, s.location, s.store});
+      access_sites.push_back({s.function, s.parameter, s.location, s.store, s.helper});
     runtime::set_access_sites(std::move(access_sites));
     for (const model::ChannelInfo& c : native_.program.channels) {
       auto* base = static_cast<std::byte*>(native_.channel_address(c.name));

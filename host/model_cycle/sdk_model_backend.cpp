@@ -111,7 +111,7 @@ class SdkModelBackend final : public KernelBackend {
     native_->bind_bounds_check(tf_rt_bounds_check);
     std::vector<runtime::AccessSite> access_sites;
     for (const model::SdkAccessSite& s : native_->access_sites)
-      access_sites.push_back({s.kernel, s.parameter, s.location, s.store});
+      access_sites.push_back({s.function, s.parameter, s.location, s.store, s.helper});
     runtime::set_access_sites(std::move(access_sites));
     cycles_counter = static_cast<uint64_t*>(native_->object->symbol(model::cycles_counter_symbol));
     for (const model::KernelTiming& k : model::read_timing_table(*native_->object).kernels)

@@ -141,9 +141,9 @@ void check_resolved(const llvm::Module& module) {
         module.getSourceFileName(), missing.size() == 1 ? "" : "s", fmt::join(missing, ", ")));
 }
 
-// A call before each load and store whose address derives from one of the kernel's __global
-// pointer parameters: (parameter, address, bytes, site). In golden, helper functions (not
-// inlined there) are not checked; in ir and timed everything is inlined into the kernels.
+// A call before each load and store whose address derives from one of its function's __global
+// pointer parameters: (parameter, address, bytes, site). Kernels and, in golden (which does not
+// inline them), helper functions; in ir and timed everything is inlined into the kernels.
 std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
   llvm::LLVMContext& context = module.getContext();
   auto* global = llvm::PointerType::get(context, 1);
@@ -155,7 +155,7 @@ std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
   const llvm::DataLayout& layout = module.getDataLayout();
   std::vector<SdkAccessSite> sites;
   for (llvm::Function& f : module) {
-    if (!is_kernel(f)) continue;
+    if (f.isDeclaration()) continue;
     std::vector<std::pair<llvm::Instruction*, bool>> accesses;
     for (llvm::BasicBlock& block : f)
       for (llvm::Instruction& inst : block)
@@ -173,8 +173,8 @@ std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
       llvm::Type* type =
           store ? llvm::cast<llvm::StoreInst>(inst)->getValueOperand()->getType() : inst->getType();
       const int site = int(sites.size());
-      sites.push_back(
-          {f.getName().str(), param->getName().str(), location_of(inst->getDebugLoc()), store});
+      sites.push_back({f.getName().str(), param->getName().str(), location_of(inst->getDebugLoc()),
+                       store, !is_kernel(f)});
       llvm::IRBuilder<> b(inst);
       b.CreateCall(check,
                    {param, pointer, llvm::ConstantInt::get(i64, layout.getTypeStoreSize(type)),

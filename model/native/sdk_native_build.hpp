@@ -32,16 +32,17 @@ std::string_view sdk_build_name(SdkBuild build);
 
 // One kernel function of the build: a kernel, or one compute-unit copy of it.
 struct SdkEntry {
-  std::string function;     // "consumer" or "consumer.cu2"
-  std::string kernel;       // the kernel in the source
-  int compute_unit = 0;     // its index; golden: always 0 (compute ids come at run time)
+  std::string function;  // "consumer" or "consumer.cu2"
+  std::string kernel;    // the kernel in the source
+  int compute_unit = 0;  // its index; golden: always 0 (compute ids come at run time)
   std::string launch_symbol;
 };
 
 // A load or store through a kernel's __global pointer parameter (checked at run time).
 struct SdkAccessSite {
-  std::string kernel, parameter, location;
+  std::string function, parameter, location;  // the kernel or helper making the access
   bool store = false;
+  bool helper = false;  // a helper function (golden does not inline them)
 };
 
 struct SdkNative {
@@ -50,7 +51,7 @@ struct SdkNative {
   SdkBuild build = SdkBuild::golden;
   std::vector<RuntimeSite> sites;
   std::vector<SdkEntry> entries;
-  bool uses_barriers = false;  // some kernel calls barrier()
+  bool uses_barriers = false;               // some kernel calls barrier()
   std::vector<SdkAccessSite> access_sites;  // what tf_sdk_bounds_check's site indexes
   // The kernel's entries (golden: one; ir and timed: one per compute unit).
   std::vector<const SdkEntry*> entries_of(const std::string& kernel) const;

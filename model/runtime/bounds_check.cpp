@@ -43,19 +43,24 @@ extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64
                                    int site) {
   using namespace threefold::runtime;
   const std::shared_lock lock(registry_mutex);
-  const auto found = buffers.find(base);
-  if (found == buffers.end()) return;
+  // The buffer whose bytes (or end) `base` points at.
+  auto found = buffers.upper_bound(base);
+  if (found == buffers.begin()) return;
+  --found;
+  const char* begin = static_cast<const char*>(found->first);
   const Buffer& buffer = found->second;
-  const auto offset = static_cast<const char*>(address) - static_cast<const char*>(base);
+  if (static_cast<const char*>(base) > begin + buffer.bytes) return;
+  const auto offset = static_cast<const char*>(address) - begin;
   if (offset >= 0 && uint64_t(offset) + bytes <= buffer.bytes) return;
-  const AccessSite unknown{"?", "?", "?", false};
+  const AccessSite unknown{"?", "?", "?", false, false};
   const AccessSite& s =
       site >= 0 && size_t(site) < access_sites.size() ? access_sites[size_t(site)] : unknown;
-  const int64_t index = offset >= 0 ? offset / int64_t(buffer.element_bytes)
-                                    : -((-offset + int64_t(buffer.element_bytes) - 1) /
-                                        int64_t(buffer.element_bytes));
+  const int64_t index =
+      offset >= 0
+          ? offset / int64_t(buffer.element_bytes)
+          : -((-offset + int64_t(buffer.element_bytes) - 1) / int64_t(buffer.element_bytes));
   throw OutOfBoundsError(fmt::format(
-      "{}: kernel {} {} buffer '{}' (parameter {}) at index {}, outside its {} elements",
-      s.location, s.kernel, s.store ? "writes" : "reads", buffer.name, s.parameter, index,
-      buffer.bytes / buffer.element_bytes));
+      "{}: {} {} {} buffer '{}' (parameter {}) at index {}, outside its {} elements", s.location,
+      s.helper ? "helper function" : "kernel", s.function, s.store ? "writes" : "reads",
+      buffer.name, s.parameter, index, buffer.bytes / buffer.element_bytes));
 }

@@ -5,17 +5,17 @@
 //   extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
 //                                      int site);
 //
-// (`base` is the parameter's value, the start of the buffer the host bound to it). An access
-// outside that buffer throws OutOfBoundsError naming the kernel, the buffer, the index and the
-// source line, before the access happens. Buffers are registered by the backend for the run;
-// a base that is not a registered buffer is not checked.
+// (`base` is the parameter's value: in a kernel the start of the buffer the host bound to it, in
+// a helper function a pointer into one). An access outside the buffer `base` points into throws
+// OutOfBoundsError naming the kernel (or helper), the buffer, the index and the source line,
+// before the access happens. Buffers are registered by the backend for the run; a base in no
+// registered buffer is not checked.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes,
-                                   int site);
+extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes, int site);
 
 namespace threefold::runtime {
 
@@ -25,8 +25,9 @@ class OutOfBoundsError : public std::runtime_error {
 };
 
 struct AccessSite {
-  std::string kernel, parameter, location;
+  std::string function, parameter, location;  // the kernel or helper making the access
   bool store = false;
+  bool helper = false;
 };
 
 // The buffers and access sites of the current run (one run at a time per process).
