@@ -1,7 +1,8 @@
 # The lowest layer: source and cache folders, the one content hash, the one file reader, the one
-# build-cache-and-load mechanism of native code.
+# build-cache-and-load mechanism of native code, the one way to run an external tool (no shell).
 add_library(threefold_support STATIC
   support/content_hash.cpp
+  support/run_process.cpp
   support/shared_object.cpp
   support/source_paths.cpp
   support/text_file.cpp

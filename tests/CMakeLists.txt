@@ -256,6 +256,22 @@ testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)
 add_test(NAME layers/no_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_include_layers.cmake)
 set_tests_properties(layers/no_upward_include PROPERTIES LABELS unit TIMEOUT 30)
+# Issue 16: no shell between threefold and the tools it runs (run_process, an argument vector):
+# no system() or popen() in the sources, and a real golden build, model build with an FST
+# waveform, and testbench verify with every path in a folder named with shell syntax
+# (quotes, $(touch pwned), a backtick command, é) exit 0, write the waveform and run nothing.
+add_test(NAME layers/no_shell
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_no_shell.cmake)
+set_tests_properties(layers/no_shell PROPERTIES LABELS unit TIMEOUT 30)
+threefold_gtest(support_tests AREA support LABEL unit
+  SOURCES unit/support/run_process_test.cpp
+  LIBS threefold_support)
+add_test(NAME cli/hostile_paths
+         COMMAND ${CMAKE_COMMAND} -DTHREEFOLD=$<TARGET_FILE:threefold> -DROOT=${CMAKE_SOURCE_DIR}
+                 -DSTREAM=${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_paths
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_hostile_paths.cmake)
+set_tests_properties(cli/hostile_paths PROPERTIES LABELS model TIMEOUT 120)
 # testbench_command(TEST STATUS GOLDEN ARGS...): `threefold ARGS...` run in the source folder exits
 # STATUS and prints tests/golden/GOLDEN.txt (GOLDEN "": the exit status only).
 function(testbench_command test status golden)
@@ -295,6 +311,11 @@ testbench_command(sdk_out_of_bounds_golden 1 testbench_out_of_bounds_golden
                   run --testbench ${tb}/out_of_bounds.yaml --target golden)
 testbench_command(sdk_out_of_bounds_model 1 testbench_out_of_bounds_model
                   run --testbench ${tb}/out_of_bounds.yaml --target model)
+# An integer division by zero is reported with the kernel and line (not SIGFPE), exit 1.
+testbench_command(sdk_divide_by_zero_golden 1 testbench_divide_by_zero_golden
+                  run --testbench ${tb}/divide_by_zero.yaml --target golden)
+testbench_command(sdk_divide_by_zero_model 1 testbench_divide_by_zero_model
+                  run --testbench ${tb}/divide_by_zero.yaml --target model)
 # The same through a helper function and a pointer into the buffer's middle: golden names the
 # helper (it keeps helpers as functions), the model the kernel it inlined it into.
 testbench_command(sdk_out_of_bounds_helper_golden 1 testbench_out_of_bounds_helper_golden

@@ -60,6 +60,14 @@ void run_eval(const EvalArgs& args) {
   if (!args.truth.empty()) {
     fmt::print("  with ground truth  {} ({} without: noise or no left event at (t, x, y))\n",
                with_commas(r.evaluated), with_commas(r.without_truth));
+    // Most events without truth is not noise: the two files do not describe the same pixels.
+    if (r.without_truth > r.evaluated)
+      fmt::print(stderr,
+                 "warning: {} of {} disparity events have no ground truth at their (t, x, y): "
+                 "the files likely disagree on coordinates, not noise. Is the truth file "
+                 "1-based (--one-based)? Is the left camera the one the run used "
+                 "(--left-camera)? Is the sensor size the same?\n",
+                 with_commas(r.without_truth), with_commas(r.disparity_events));
     fmt::print("  match rate         {:.2f}% (|d - d_gt| <= 1)\n", 100 * r.match_rate());
     fmt::print("  mean abs error     {:.3f} px\n", r.mean_abs_error());
     fmt::print("  1PE                {:.2f}% (error > 1 px)\n", 100 * r.one_pe());

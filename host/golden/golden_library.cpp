@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "support/content_hash.hpp"
 #include "support/source_paths.hpp"
@@ -11,7 +13,15 @@ namespace threefold {
 namespace {
 
 constexpr const char* compiler = "g++";
+// One string, as the cache key hashes it; split at spaces into arguments.
 constexpr const char* compile_flags = "-std=c++20 -O3 -shared -fPIC -Wl,-Bsymbolic -w";
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
 
 // The translation unit: the kernel file inside a namespace, then the entry points.
 std::string entry_source(const PortableProgram& program) {
@@ -39,12 +49,14 @@ std::shared_ptr<SharedObject> load_golden_library(const PortableProgram& program
       [&](const std::filesystem::path& stem) {
         const std::string cpp = stem.string() + ".cpp";
         std::ofstream(cpp) << source;
-        run_build_command(
-            fmt::format("golden build of {}", program.file.string()),
-            fmt::format("{} {} -I'{}' -I'{}'{} '{}' -o '{}.so'", compiler, compile_flags,
-                        (root / "kernels").string(), (root / "host").string(), command_defines, cpp,
-                        stem.string()),
-            stem.string() + ".log");
+        std::vector<std::string> argv{compiler};
+        for (std::string& flag : split_words(compile_flags)) argv.push_back(std::move(flag));
+        argv.push_back("-I" + (root / "kernels").string());
+        argv.push_back("-I" + (root / "host").string());
+        for (const auto& [name, value] : program.defines)
+          argv.push_back(fmt::format("-D{}={}", name, value));
+        argv.insert(argv.end(), {cpp, "-o", stem.string() + ".so"});
+        run_build_command(fmt::format("golden build of {}", program.file.string()), argv);
       });
 }
 

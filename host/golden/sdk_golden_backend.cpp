@@ -42,7 +42,7 @@ class SdkThreadBackend final : public KernelBackend {
         ir_(ir),
         timeout_(timeout) {
     native_.bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
-    native_.bind_bounds_check(tf_rt_bounds_check);
+    native_.bind_checks(tf_rt_bounds_check, tf_rt_division_check);
     runtime::clear_buffers();
     std::vector<runtime::AccessSite> access_sites;
     for (const model::SdkAccessSite& s : native_.access_sites)

@@ -172,10 +172,13 @@ class TextReader final : public EventReader {
     const size_t expected = columns_ == 0 ? count : columns_;
     const bool count_ok = csv_ ? count == 4 : (count >= 4 && count <= 6);
     if (!count_ok || count != expected) {
-      bad_record(
-          where, BadRecordKind::wrong_column_count,
-          fmt::format("{} columns, expected {}", count,
-                      csv_ ? "4 (x,y,p,t)" : fmt::format("{} (t x y p [camera [gt]])", expected)));
+      const std::string wanted =
+          csv_ ? "4 (x,y,p,t)"
+          : columns_ != 0
+              ? fmt::format("{} like the lines before (t x y p [camera [gt]])", columns_)
+              : std::string("4 to 6 (t x y p [camera [gt]])");
+      bad_record(where, BadRecordKind::wrong_column_count,
+                 fmt::format("{} columns, expected {}", count, wanted));
       return;
     }
     const std::string_view t_field = csv_ ? f[3] : f[0];

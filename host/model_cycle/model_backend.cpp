@@ -4,14 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <set>
+#include <stdexcept>
+#include <vector>
 
 #include "backends/kernel_arguments.hpp"
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "native/native_module.hpp"
 #include "stereo/stereo_config.h"
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
 
 namespace threefold::model {
@@ -163,13 +165,20 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
       auto vcd = path;
       vcd.replace_extension(".tmp.vcd");
       sim_.waves().write_vcd(vcd, comment);
-      const std::string command =
-          fmt::format("vcd2fst -v '{}' -f '{}' > /dev/null 2>&1", vcd.string(), path.string());
-      const int status = std::system(command.c_str());
-      std::filesystem::remove(vcd);
-      if (status != 0)
+      const std::vector<std::string> command{"vcd2fst", "-v", vcd.string(), "-f", path.string()};
+      ProcessResult converted;
+      try {
+        converted = run_process(command);
+      } catch (const std::runtime_error& error) {
+        std::filesystem::remove(vcd);
         throw std::runtime_error(
-            fmt::format("{}: vcd2fst failed (is gtkwave installed?)", path.string()));
+            fmt::format("{}: {} (is gtkwave installed?)", path.string(), error.what()));
+      }
+      std::filesystem::remove(vcd);
+      if (!converted.ok())
+        throw std::runtime_error(
+            fmt::format("{}: vcd2fst failed ({}, is gtkwave installed?):\n{}\n{}", path.string(),
+                        converted.status_text(), command_line_text(command), converted.output));
     } else {
       sim_.waves().write_vcd(path, comment);
     }

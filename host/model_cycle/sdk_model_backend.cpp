@@ -108,7 +108,7 @@ class SdkModelBackend final : public KernelBackend {
                        s.argument});
     sim.attach_sdk(native_->object, sites, model::display_kernel_name);
     native_->bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
-    native_->bind_bounds_check(tf_rt_bounds_check);
+    native_->bind_checks(tf_rt_bounds_check, tf_rt_division_check);
     std::vector<runtime::AccessSite> access_sites;
     for (const model::SdkAccessSite& s : native_->access_sites)
       access_sites.push_back({s.function, s.parameter, s.location, s.store, s.helper});

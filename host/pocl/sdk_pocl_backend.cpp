@@ -1,7 +1,11 @@
 #include "pocl/sdk_pocl_backend.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <llvm/IR/Module.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <cstdlib>
@@ -107,6 +111,38 @@ std::string build_failure(const std::string& what, const std::string& file) {
   return fmt::format("pocl: PoCL could not build {}:\n{}", file, what);
 }
 
+// PoCL runs the kernels in this process: an integer division by zero there is SIGFPE, which
+// would kill threefold without a word. The handler says what happened (prepared beforehand:
+// a handler may only write) and exits with status 1.
+std::string sigfpe_message;
+
+extern "C" void report_sigfpe(int) {
+  const ssize_t written = write(STDERR_FILENO, sigfpe_message.data(), sigfpe_message.size());
+  (void)written;
+  _exit(1);
+}
+
+class SigfpeReport {
+ public:
+  explicit SigfpeReport(const std::vector<std::string>& kernels) {
+    sigfpe_message = fmt::format(
+        "threefold: pocl: a kernel raised SIGFPE (an integer division by zero, or the signed "
+        "minimum divided by -1) while {} ran; PoCL cannot say which kernel or line: golden and "
+        "the model name them\n",
+        fmt::join(kernels, ", "));
+    struct sigaction action {};
+    action.sa_handler = report_sigfpe;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGFPE, &action, &previous_);
+  }
+  ~SigfpeReport() { sigaction(SIGFPE, &previous_, nullptr); }
+  SigfpeReport(const SigfpeReport&) = delete;
+  SigfpeReport& operator=(const SigfpeReport&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
 cl_int status_of(const Invocation& invocation) {
   cl_int status = CL_QUEUED;
   cl_check(clGetEventInfo(invocation.event.get(), CL_EVENT_COMMAND_EXECUTION_STATUS, sizeof status,
@@ -188,6 +224,11 @@ class SdkPoclBackend final : public KernelBackend {
   void barrier() override { ++phase_; }
 
   BackendResult wait() override {
+    std::vector<std::string> names;
+    for (const model::KernelInfo& k : program().kernels)
+      if (k.autorun) names.push_back(k.name + " (autorun)");
+    for (const Invocation& invocation : pending_) names.push_back(invocation.name);
+    const SigfpeReport sigfpe(names);
     run_ = std::make_unique<Run>();
     Run& run = *run_;
     std::vector<PoclRingSpec> specs = ring_specs();

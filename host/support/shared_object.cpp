@@ -4,13 +4,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
-#include "support/text_file.hpp"
 
 namespace threefold {
 
@@ -63,17 +62,19 @@ void* SharedObject::symbol(const char* name) const {
   return address;
 }
 
-void run_build_command(const std::string& what, const std::string& command,
-                       const std::filesystem::path& log) {
-  const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
-  std::string output;
+void run_build_command(const std::string& what, const std::vector<std::string>& argv) {
+  ProcessResult result;
   try {
-    output = read_text_file(log);
-  } catch (const std::runtime_error&) {
+    result = run_process(argv);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(fmt::format("{} failed: {}", what, error.what()));
   }
-  std::filesystem::remove(log);
-  if (status != 0)
-    throw std::runtime_error(fmt::format("{} failed:\n{}\n{}", what, command, output));
+  if (result.signal != 0)
+    throw std::runtime_error(fmt::format("{} failed ({}):\n{}\n{}", what, result.status_text(),
+                                         command_line_text(argv), result.output));
+  if (!result.ok())
+    throw std::runtime_error(
+        fmt::format("{} failed:\n{}\n{}", what, command_line_text(argv), result.output));
 }
 
 }  // namespace threefold

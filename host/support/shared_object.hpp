@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace threefold {
 
@@ -41,9 +42,10 @@ class SharedObject {
   bool was_cached_;
 };
 
-// Runs a build tool; std::runtime_error "WHAT failed:\nCOMMAND\nOUTPUT" when it fails. The output
-// goes to `log`, which is removed.
-void run_build_command(const std::string& what, const std::string& command,
-                       const std::filesystem::path& log);
+// Runs a build tool, argv[0] with the arguments argv[1...] and no shell (run_process);
+// std::runtime_error "WHAT failed:\nCOMMAND\nOUTPUT" when it fails ("WHAT failed (killed by signal
+// N ...):" when a signal ended it, "WHAT failed: cannot start PROGRAM: ..." when it cannot be
+// started), COMMAND being argv joined with spaces.
+void run_build_command(const std::string& what, const std::vector<std::string>& argv);
 
 }  // namespace threefold

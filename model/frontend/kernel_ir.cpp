@@ -12,12 +12,12 @@
 #include <llvm/Support/raw_ostream.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
-#include "support/text_file.hpp"
 
 namespace threefold::model {
 
@@ -95,14 +95,14 @@ void apply_hls_transforms(llvm::Module& module) {
     function.addFnAttr(llvm::Attribute::AlwaysInline);
   }
   for (llvm::Function& function : module) function.removeFnAttr(llvm::Attribute::OptimizeNone);
-  run_pass_pipeline(module,
-               "always-inline,function(sroa,mem2reg,instcombine,simplifycfg,loop-simplify,lcssa)");
+  run_pass_pipeline(
+      module, "always-inline,function(sroa,mem2reg,instcombine,simplifycfg,loop-simplify,lcssa)");
   forbid_unasked_unrolling(module);
   // Unrolling as asked; no vectoriser runs. No reassociation either: it would rewrite an
   // unrolled walk's shared base + k into (base' + k) + y * W, one adder per unrolled access.
   run_pass_pipeline(module,
-               "function(loop(loop-rotate),loop-unroll<O3;no-partial;no-runtime;no-upperbound;"
-               "no-profile-peeling>,sroa,instcombine,early-cse,simplifycfg,loop-simplify)");
+                    "function(loop(loop-rotate),loop-unroll<O3;no-partial;no-runtime;no-upperbound;"
+                    "no-profile-peeling>,sroa,instcombine,early-cse,simplifycfg,loop-simplify)");
 }
 
 KernelIr compile_kernel_ir(const std::filesystem::path& source,
@@ -112,20 +112,40 @@ KernelIr compile_kernel_ir(const std::filesystem::path& source,
       std::filesystem::temp_directory_path() / fmt::format("threefold-ir-{}", getpid());
   std::filesystem::create_directories(work);
   const auto bitcode = work / (source.stem().string() + ".bc");
-  const auto log = work / "clang.log";
-  std::string command = fmt::format(
-      "clang-15 -x cl -cl-std=CL2.0 -target spir64 -O0 -Xclang -disable-O0-optnone "
-      "-Xclang -finclude-default-header -gline-tables-only -cl-kernel-arg-info "
-      "-fno-discard-value-names "
-      "-emit-llvm -c -DTHREEFOLD_TARGET_MODEL "
-      "-I{} -I{} '{}' -o '{}'",
-      kernels_dir.string(), source.parent_path().string(), source.string(), bitcode.string());
-  for (const auto& [name, value] : defines) command += fmt::format(" -D{}={}", name, value);
-  if (std::system((command + " > '" + log.string() + "' 2>&1").c_str()) != 0) {
-    const std::string messages = read_text_file(log);
+  std::vector<std::string> command{"clang-15",
+                                   "-x",
+                                   "cl",
+                                   "-cl-std=CL2.0",
+                                   "-target",
+                                   "spir64",
+                                   "-O0",
+                                   "-Xclang",
+                                   "-disable-O0-optnone",
+                                   "-Xclang",
+                                   "-finclude-default-header",
+                                   "-gline-tables-only",
+                                   "-cl-kernel-arg-info",
+                                   "-fno-discard-value-names",
+                                   "-emit-llvm",
+                                   "-c",
+                                   "-DTHREEFOLD_TARGET_MODEL"};
+  command.insert(command.end(), {"-I" + kernels_dir.string(), "-I" + source.parent_path().string(),
+                                 source.string(), "-o", bitcode.string()});
+  for (const auto& [name, value] : defines) command.push_back(fmt::format("-D{}={}", name, value));
+  ProcessResult clang;
+  try {
+    clang = run_process(command);
+  } catch (const std::runtime_error& error) {
     std::filesystem::remove_all(work);
-    throw std::runtime_error(fmt::format("clang could not compile {} for the model:\n{}\n{}",
-                                         source.string(), command, messages));
+    throw std::runtime_error(
+        fmt::format("clang could not compile {} for the model: {}", source.string(), error.what()));
+  }
+  if (!clang.ok()) {
+    std::filesystem::remove_all(work);
+    throw std::runtime_error(
+        fmt::format("clang could not compile {} for the model{}:\n{}\n{}", source.string(),
+                    clang.signal != 0 ? " (" + clang.status_text() + ")" : std::string(),
+                    command_line_text(command), clang.output));
   }
   KernelIr ir;
   ir.source = source;

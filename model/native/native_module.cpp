@@ -50,19 +50,13 @@ void compile_to_shared_object(llvm::Module& module, const std::filesystem::path&
     if (error) throw std::runtime_error(fmt::format("{}.bc: {}", stem.string(), error.message()));
     llvm::WriteBitcodeToFile(module, out);
   }
-  const std::string log = stem.string() + ".log";
-  run_build_command(
-      "native kernel build",
-      fmt::format("llc-15 -O2 -relocation-model=pic -filetype=obj '{0}.bc' -o '{0}.o'",
-                  stem.string()),
-      log);
-  std::string shim_files;
-  for (const auto& shim : shims) shim_files += fmt::format(" '{}'", shim.string());
-  run_build_command(
-      "native kernel link",
-      fmt::format("gcc -O2 -fPIC -fexceptions -shared -Wl,-Bsymbolic{1} '{0}.o' -o '{0}.so' -lm",
-                  stem.string(), shim_files),
-      log);
+  run_build_command("native kernel build",
+                    {"llc-15", "-O2", "-relocation-model=pic", "-filetype=obj",
+                     stem.string() + ".bc", "-o", stem.string() + ".o"});
+  std::vector<std::string> link{"gcc", "-O2", "-fPIC", "-fexceptions", "-shared", "-Wl,-Bsymbolic"};
+  for (const auto& shim : shims) link.push_back(shim.string());
+  link.insert(link.end(), {stem.string() + ".o", "-o", stem.string() + ".so", "-lm"});
+  run_build_command("native kernel link", link);
 }
 
 std::shared_ptr<NativeModule> load_design_module(const std::string& design,

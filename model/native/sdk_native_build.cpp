@@ -129,7 +129,8 @@ void link_builtins(llvm::Module& module) {
 // address-space-qualified pointers, which its generic mangling cannot match).
 void check_resolved(const llvm::Module& module) {
   static const std::set<std::string> provided = {"tf_sdk_channel", "tf_sdk_work_item",
-                                                 "tf_sdk_barrier", "tf_sdk_bounds_check"};
+                                                 "tf_sdk_barrier", "tf_sdk_bounds_check",
+                                                 "tf_sdk_division_check"};
   std::vector<std::string> missing;
   for (const llvm::Function& f : module)
     if (f.isDeclaration() && !f.isIntrinsic() && !f.use_empty() &&
@@ -184,6 +185,52 @@ std::vector<SdkAccessSite> add_bounds_checks(llvm::Module& module) {
   return sites;
 }
 
+// A call before each integer division and remainder that could fault on the host (a divisor of
+// zero, or INT_MIN / -1 signed): x86 would kill the process with SIGFPE. Vectors lane by lane.
+void add_division_checks(llvm::Module& module, std::vector<SdkAccessSite>& sites) {
+  llvm::LLVMContext& context = module.getContext();
+  auto* i64 = llvm::Type::getInt64Ty(context);
+  auto* i32 = llvm::Type::getInt32Ty(context);
+  llvm::FunctionCallee check = module.getOrInsertFunction(
+      "tf_sdk_division_check",
+      llvm::FunctionType::get(llvm::Type::getVoidTy(context), {i64, i64, i32, i32, i32}, false));
+  for (llvm::Function& f : module) {
+    if (f.isDeclaration()) continue;
+    std::vector<llvm::BinaryOperator*> divisions;
+    for (llvm::BasicBlock& block : f)
+      for (llvm::Instruction& inst : block)
+        if (auto* op = llvm::dyn_cast<llvm::BinaryOperator>(&inst)) {
+          const auto code = op->getOpcode();
+          if (code == llvm::Instruction::SDiv || code == llvm::Instruction::UDiv ||
+              code == llvm::Instruction::SRem || code == llvm::Instruction::URem)
+            divisions.push_back(op);
+        }
+    for (llvm::BinaryOperator* op : divisions) {
+      const bool is_signed =
+          op->getOpcode() == llvm::Instruction::SDiv || op->getOpcode() == llvm::Instruction::SRem;
+      if (const auto* c = llvm::dyn_cast<llvm::ConstantInt>(op->getOperand(1)))
+        if (!c->isZero() && !(is_signed && c->isMinusOne())) continue;
+      const int site = int(sites.size());
+      sites.push_back(
+          {f.getName().str(), "", location_of(op->getDebugLoc()), false, !is_kernel(f)});
+      llvm::IRBuilder<> b(op);
+      auto* vector = llvm::dyn_cast<llvm::FixedVectorType>(op->getType());
+      const unsigned lanes = vector ? vector->getNumElements() : 1;
+      const unsigned bits = op->getType()->getScalarSizeInBits();
+      for (unsigned lane = 0; lane < lanes; ++lane) {
+        auto operand = [&](unsigned i) {
+          llvm::Value* v = op->getOperand(i);
+          if (vector) v = b.CreateExtractElement(v, uint64_t(lane));
+          return b.CreateIntCast(v, i64, is_signed);
+        };
+        b.CreateCall(check, {operand(0), operand(1), llvm::ConstantInt::get(i32, is_signed),
+                             llvm::ConstantInt::get(i32, bits),
+                             llvm::ConstantInt::get(i32, uint64_t(site))});
+      }
+    }
+  }
+}
+
 std::string printed(const llvm::Module& module) {
   std::string text;
   llvm::raw_string_ostream out(text);
@@ -216,8 +263,9 @@ void* SdkNative::channel_address(const std::string& channel) const {
   return object->symbol((channel_prefix + channel).c_str());
 }
 
-void SdkNative::bind_bounds_check(BoundsCheckFn check) const {
-  object->function<void(BoundsCheckFn)>("tf_sdk_bind_bounds_check")(check);
+void SdkNative::bind_checks(BoundsCheckFn bounds, DivisionCheckFn division) const {
+  object->function<void(BoundsCheckFn)>("tf_sdk_bind_bounds_check")(bounds);
+  object->function<void(DivisionCheckFn)>("tf_sdk_bind_division_check")(division);
 }
 
 void SdkNative::bind(ChannelFn channel, WorkItemFn work_item, BarrierFn barrier) const {
@@ -262,6 +310,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   }
   if (build == SdkBuild::golden) run_pass_pipeline(module, "mem2reg");  // parameters out of allocas
   native.access_sites = add_bounds_checks(module);
+  add_division_checks(module, native.access_sites);
   for (const SdkEntry& entry : native.entries)
     add_launch_entry(*module.getFunction(entry.function), entry.launch_symbol);
   native.uses_barriers = define_work_item_functions(module);

@@ -39,8 +39,10 @@ struct SdkEntry {
 };
 
 // A load or store through a kernel's __global pointer parameter (checked at run time).
+// A checked load, store or integer division (tf_sdk_bounds_check's and
+// tf_sdk_division_check's site).
 struct SdkAccessSite {
-  std::string function, parameter, location;  // the kernel or helper making the access
+  std::string function, parameter, location;  // the kernel or helper; parameter: "" for a division
   bool store = false;
   bool helper = false;  // a helper function (golden does not inline them)
 };
@@ -63,7 +65,8 @@ struct SdkNative {
   using BarrierFn = void (*)(unsigned);
   void bind(ChannelFn channel, WorkItemFn work_item, BarrierFn barrier) const;
   using BoundsCheckFn = void (*)(const void*, const void*, uint64_t, int);
-  void bind_bounds_check(BoundsCheckFn check) const;
+  using DivisionCheckFn = void (*)(long, long, int, int, int);
+  void bind_checks(BoundsCheckFn bounds, DivisionCheckFn division) const;
 };
 
 // tf_sdk_work_item's query for get_compute_id (the others are runtime::WorkItemQuery's).

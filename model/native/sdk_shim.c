@@ -34,6 +34,17 @@ void tf_sdk_bounds_check(const void* base, const void* address, unsigned long by
   tf_bounds_fn(base, address, bytes, site);
 }
 
+/* Every integer division and remainder whose divisor is not a constant that cannot fault. */
+static void (*tf_division_fn)(long, long, int, int, int);
+
+void tf_sdk_bind_division_check(void (*check)(long, long, int, int, int)) {
+  tf_division_fn = check;
+}
+
+void tf_sdk_division_check(long dividend, long divisor, int is_signed, int bits, int site) {
+  tf_division_fn(dividend, divisor, is_signed, bits, site);
+}
+
 /* A kernel looping without channel operations: the cycle model advances time (and may end it). */
 static void (*tf_yield_fn)(int);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <shared_mutex>
@@ -63,4 +64,23 @@ extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64
       "{}: {} {} {} buffer '{}' (parameter {}) at index {}, outside its {} elements", s.location,
       s.helper ? "helper function" : "kernel", s.function, s.store ? "writes" : "reads",
       buffer.name, s.parameter, index, buffer.bytes / buffer.element_bytes));
+}
+
+extern "C" void tf_rt_division_check(long dividend, long divisor, int is_signed, int bits,
+                                     int site) {
+  using namespace threefold::runtime;
+  const bool overflow = is_signed && divisor == -1 && bits >= 2 && bits <= 64 &&
+                        dividend == (bits == 64 ? INT64_MIN : -(int64_t(1) << (bits - 1)));
+  if (divisor != 0 && !overflow) return;
+  const std::shared_lock lock(registry_mutex);
+  const AccessSite unknown{"?", "", "?", false, false};
+  const AccessSite& s =
+      site >= 0 && size_t(site) < access_sites.size() ? access_sites[size_t(site)] : unknown;
+  const char* who = s.helper ? "helper function" : "kernel";
+  if (divisor == 0)
+    throw DivisionError(fmt::format("{}: {} {} divides {} by zero (an integer division)",
+                                    s.location, who, s.function, dividend));
+  throw DivisionError(
+      fmt::format("{}: {} {} divides {} by -1, which overflows {}-bit signed integers", s.location,
+                  who, s.function, dividend, bits));
 }

@@ -16,10 +16,20 @@
 #include <vector>
 
 extern "C" void tf_rt_bounds_check(const void* base, const void* address, uint64_t bytes, int site);
+// Before an integer division or remainder: throws DivisionError for a divisor of zero and for
+// the signed minimum divided by -1 (both kill the process with SIGFPE on x86), naming the
+// kernel (or helper) and the line. Its sites are the access sites below.
+extern "C" void tf_rt_division_check(long dividend, long divisor, int is_signed, int bits,
+                                     int site);
 
 namespace threefold::runtime {
 
 class OutOfBoundsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class DivisionError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -1,15 +1,15 @@
 #include "cosim/rtl_area.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "estimator/design_estimate.hpp"
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
 
 namespace threefold::cosim {
@@ -32,18 +32,15 @@ YosysCells synthesise(const std::string& file, const std::string& top,
                       const std::map<std::string, int>& parameters) {
   std::string chparam;
   for (const auto& [name, value] : parameters) chparam += fmt::format(" -set {} {}", name, value);
-  const auto log = std::filesystem::temp_directory_path() /
-                   fmt::format("threefold-yosys-{}-{}.log", top, getpid());
   const std::string script = fmt::format(
       "read_verilog -sv {0}; chparam{1} {2}; synth_intel_alm -family cyclonev -top {2}; stat", file,
       chparam, top);
-  const int status =
-      std::system(fmt::format("yosys -p '{}' > '{}' 2>&1", script, log.string()).c_str());
-  std::ifstream in(log);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::filesystem::remove(log);
-  if (status != 0)
-    throw std::runtime_error(fmt::format("yosys failed on {}:\n{}", file,
+  const std::vector<std::string> command{"yosys", "-p", script};
+  const ProcessResult yosys = run_process(command);
+  const std::string& text = yosys.output;
+  if (!yosys.ok())
+    throw std::runtime_error(fmt::format("yosys failed on {} ({}):\n{}\n{}", file,
+                                         yosys.status_text(), command_line_text(command),
                                          text.substr(text.size() > 2000 ? text.size() - 2000 : 0)));
   // The last statistics block is the mapped design's.
   const size_t last = text.rfind("Number of cells:");

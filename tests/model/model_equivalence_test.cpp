@@ -10,6 +10,7 @@
 
 #include "designs/design_runner.hpp"
 #include "support/recordings.hpp"
+#include "support/run_process.hpp"
 
 namespace threefold {
 namespace {
@@ -95,11 +96,9 @@ TEST(ModelWaves, VcdAndSaveFileNameEveryChannelAndKernel) {
   // parse as GTKWave parses them.
   spec.model.waves = test::temp_dir() / "channels.fst";
   run_design(spec, recording.events);
-  const auto back = test::temp_dir() / "back.vcd";
-  ASSERT_EQ(std::system(
-                ("fst2vcd '" + spec.model.waves.string() + "' > '" + back.string() + "'").c_str()),
-            0);
-  const std::string round_trip = read_all(back);
+  const ProcessResult back = run_process({"fst2vcd", spec.model.waves.string()});
+  ASSERT_TRUE(back.ok()) << back.status_text() << "\n" << back.output;
+  const std::string round_trip = back.output;
   EXPECT_NE(round_trip.find("fill"), std::string::npos);
   EXPECT_NE(round_trip.find("combinedPixelProducer"), std::string::npos);
   EXPECT_NE(read_all(test::temp_dir() / "channels.gtkw").find("[dumpfile] \"channels.fst\""),

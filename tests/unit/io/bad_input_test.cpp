@@ -193,6 +193,14 @@ TEST(BadInput, TextLineWithWrongColumnCountNamesTheLine) {
   EXPECT_EQ(kind_of(path), BadRecordKind::wrong_column_count);
 }
 
+TEST(BadInput, TextFirstLineWithTooFewColumnsSaysHowManyAreNeeded) {
+  const auto path = test::write_file("three.txt", "1 2 3\n2 2 3\n");
+  const std::string message = error_of(path);
+  EXPECT_NE(message.find("line 1: 3 columns, expected 4 to 6 (t x y p [camera [gt]])"),
+            std::string::npos)
+      << message;
+}
+
 TEST(BadInput, CsvLineWithWrongColumnCountNamesTheLine) {
   const auto path = test::write_file("columns.csv", "x,y,p,t\n1,2,1,10\n1,2,1,20,7\n");
   EXPECT_NE(error_of(path).find("line 3: 5 columns, expected 4 (x,y,p,t)"), std::string::npos)
