@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(THREEFOLD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(THREEFOLD_FUZZ)
+  # The fuzz build builds only tests/fuzz's targets: everything they link carries coverage
+  # feedback and the address and undefined-behaviour sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings for our own targets only; never edit global CMAKE_CXX_FLAGS.
 add_library(threefold_warnings INTERFACE)

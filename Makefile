@@ -3,9 +3,10 @@ BUILD_DIR ?= build
 FUZZ_DIR ?= build-fuzz
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
+FUZZ_SMOKE_SECONDS ?= 5
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all setup configure build demo test test-fast bench cosim fuzz format clean
+.PHONY: all setup configure build demo test test-fast bench cosim fuzz fuzz-build format clean
 
 all: build
 
@@ -21,9 +22,11 @@ build: configure
 demo: build
 	@scripts/demo.sh $(BUILD_DIR)
 
-# The whole suite, every label. CI runs this.
-test: build
+# The whole suite, every label, then every fuzz target for FUZZ_SMOKE_SECONDS (so the clang
+# fuzz build cannot break silently). CI runs this.
+test: build fuzz-build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+	@scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SMOKE_SECONDS)
 
 # Everything but the tests labelled slow.
 test-fast: build
@@ -37,12 +40,16 @@ bench: build
 cosim: build
 	@scripts/cosim.sh $(BUILD_DIR)
 
-# libFuzzer on every binary reader for FUZZ_SECONDS each; not part of `make test`.
-fuzz: setup
+# The libFuzzer targets (tests/fuzz), built with clang-15 and the address and undefined-behaviour
+# sanitizers.
+fuzz-build: setup
 	@cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_C_COMPILER=clang-15 -DCMAKE_CXX_COMPILER=clang++-15 -DTHREEFOLD_FUZZ=ON > $(FUZZ_DIR).configure.log 2>&1 \
 	  || (cat $(FUZZ_DIR).configure.log; exit 1)
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_targets
+
+# Every fuzz target for FUZZ_SECONDS each.
+fuzz: fuzz-build
 	@scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
 format:

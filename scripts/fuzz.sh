@@ -1,15 +1,30 @@
 #!/usr/bin/env bash
-# Runs every reader's fuzzer for a bounded time from the seeds in tests/fuzz/corpus/.
+# Runs every libFuzzer target of a fuzz build (tests/fuzz) for SECONDS each, from the seeds in
+# tests/fuzz/corpus/<target>/ plus what earlier runs found (kept under the build folder).
+# Exit 1 at the first target that finds a failure; its reproducer stays in the build folder.
 set -euo pipefail
 build_dir=$1
 seconds=${2:-30}
 root=$(cd "$(dirname "$0")/.." && pwd)
-for reader in dat evt2 evt3; do
-  work="$build_dir/fuzz-corpus/$reader"
-  mkdir -p "$work"
-  echo "fuzz_$reader: ${seconds}s from tests/fuzz/corpus/$reader"
-  "$build_dir/tests/fuzz/fuzz_$reader" -max_total_time="$seconds" -print_final_stats=1 \
-    "$work" "$root/tests/fuzz/corpus/$reader" 2>&1 | grep -E '^(stat::number_of_executed_units|stat::new_units_added|==[0-9]+==|SUMMARY)' || true
-  [[ ${PIPESTATUS[0]} -eq 0 ]] || { echo "fuzz_$reader found a failure (see $build_dir)"; exit 1; }
+targets=(dat evt2 evt3 text csv testbench board costs frontend)
+for target in "${targets[@]}"; do
+  binary="$build_dir/tests/fuzz/fuzz_$target"
+  [[ -x "$binary" ]] || { echo "fuzz: $binary is not built"; exit 1; }
+  work="$build_dir/fuzz-corpus/$target"
+  artifacts="$build_dir/fuzz-artifacts/$target/"
+  mkdir -p "$work" "$artifacts"
+  set +e
+  # -rss_limit_mb: the front end's target links clang and LLVM.
+  "$binary" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
+    -artifact_prefix="$artifacts" "$work" "$root/tests/fuzz/corpus/$target" > "$work.log" 2>&1
+  status=$?
+  set -e
+  runs=$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work.log" | grep -o '[0-9]*$' || echo 0)
+  echo "fuzz_$target: ${seconds}s, $runs inputs run"
+  if [[ $status -ne 0 ]]; then
+    grep -E '^(==[0-9]+==|SUMMARY|.*runtime error)' "$work.log" | head -20 || true
+    echo "fuzz_$target found a failure: $work.log, reproducer in $artifacts"
+    exit 1
+  fi
 done
 echo "fuzz: no failures"

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libcli11-dev libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang-15 llvm-15-dev libclang-15-dev libclang-cpp15-dev libyaml-cpp-dev
+  clang-15 llvm-15-dev libclang-15-dev libclang-cpp15-dev libclang-common-15-dev libyaml-cpp-dev
   libsystemc-dev verilator yosys gtkwave
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers clinfo
 )

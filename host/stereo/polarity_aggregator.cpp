@@ -10,7 +10,6 @@ constexpr int32_t none = -1;
 
 PolarityAggregator::PolarityAggregator(int width, int height, int64_t deadline_us, Camera camera)
     : width_(width),
-      height_(height),
       deadline_us_(deadline_us),
       camera_(camera),
       acc_(static_cast<size_t>(width) * height, 0),

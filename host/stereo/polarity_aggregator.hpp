@@ -23,7 +23,7 @@ class PolarityAggregator {
   void append_to_tail(int32_t pixel);
   void emit_sorted(std::vector<int32_t>& pixels, std::vector<PixelEvent>& out);
 
-  int width_, height_;
+  int width_;  // the frame's height is acc_.size() / width_
   int64_t deadline_us_;
   Camera camera_;
   std::vector<int32_t> acc_;

@@ -703,8 +703,9 @@ std::vector<std::string> CycleSim::leftover_warnings() const {
     if (!c->queue.empty())
       warnings.push_back(fmt::format(
           "channel {}: {} value{} left after every kernel finished (first: {}, {}, {}, {})",
-          c->name, c->queue.size(), c->queue.size() == 1 ? "" : "s", c->queue.front().value[0],
-          c->queue.front().value[1], c->queue.front().value[2], c->queue.front().value[3]));
+          c->name, c->queue.size(), c->queue.size() == 1 ? "" : "s", int(c->queue.front().value[0]),
+          int(c->queue.front().value[1]), int(c->queue.front().value[2]),
+          int(c->queue.front().value[3])));
   return warnings;
 }
 

@@ -33,7 +33,7 @@ std::vector<ChannelDepths> search_depths(const DepthTrial& trial,
       const std::string key = std::to_string(depth);
       if (const auto found = memo.find(key); found != memo.end()) return found->second;
       std::map<std::string, int> depths = declared_depths;
-      depths[channel] = depth;
+      depths[r.channel] = depth;  // clang 15 cannot capture a structured binding
       ++r.trials;
       return memo[key] = trial(depths);
     };
