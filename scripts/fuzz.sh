@@ -1,12 +1,21 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of a fuzz build (tests/fuzz) for SECONDS each, from the seeds in
-# tests/fuzz/corpus/<target>/ plus what earlier runs found (kept under the build folder).
+# Runs every libFuzzer target of a fuzz build (tests/fuzz) for SECONDS each, from its seeds plus
+# what earlier runs found (kept under the build folder). The readers' seeds are in
+# tests/fuzz/corpus/<target>/; the others start from the repo's own files of their kind.
 # Exit 1 at the first target that finds a failure; its reproducer stays in the build folder.
 set -euo pipefail
 build_dir=$1
 seconds=${2:-30}
 root=$(cd "$(dirname "$0")/.." && pwd)
 targets=(dat evt2 evt3 text csv testbench board costs frontend)
+seeds_of() {
+  case $1 in
+    testbench) echo "$root/tests/testbenches" ;;
+    board | costs) echo "$root/model/data" ;;
+    frontend) echo "$root/tests/kernels/sdk" ;;
+    *) echo "$root/tests/fuzz/corpus/$1" ;;
+  esac
+}
 for target in "${targets[@]}"; do
   binary="$build_dir/tests/fuzz/fuzz_$target"
   [[ -x "$binary" ]] || { echo "fuzz: $binary is not built"; exit 1; }
@@ -16,7 +25,7 @@ for target in "${targets[@]}"; do
   set +e
   # -rss_limit_mb: the front end's target links clang and LLVM.
   "$binary" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
-    -artifact_prefix="$artifacts" "$work" "$root/tests/fuzz/corpus/$target" > "$work.log" 2>&1
+    -artifact_prefix="$artifacts" "$work" "$(seeds_of "$target")" > "$work.log" 2>&1
   status=$?
   set -e
   runs=$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work.log" | grep -o '[0-9]*$' || echo 0)

@@ -1,6 +1,7 @@
 # libFuzzer targets, built only with -DTHREEFOLD_FUZZ=ON and clang (make fuzz; make test builds
 # them and runs each for a few seconds): every event reader, the testbench-file reader, the JSON
-# data loaders and the SDK front end. Seeds in corpus/<target>.
+# data loaders and the SDK front end. Seeds: corpus/<reader>, and the repo's own testbench, kernel
+# and data files (scripts/fuzz.sh).
 add_custom_target(fuzz_targets)
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 function(fuzz_target name source)
