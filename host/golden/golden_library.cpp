@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "support/content_hash.hpp"
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
 
 namespace threefold {
@@ -56,7 +57,7 @@ std::shared_ptr<SharedObject> load_golden_library(const PortableProgram& program
         for (const auto& [name, value] : program.defines)
           argv.push_back(fmt::format("-D{}={}", name, value));
         argv.insert(argv.end(), {cpp, "-o", stem.string() + ".so"});
-        run_build_command(fmt::format("golden build of {}", program.file.string()), argv);
+        run_tool(fmt::format("golden build of {}", program.file.string()), argv);
       });
 }
 

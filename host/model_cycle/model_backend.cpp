@@ -166,19 +166,13 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
       vcd.replace_extension(".tmp.vcd");
       sim_.waves().write_vcd(vcd, comment);
       const std::vector<std::string> command{"vcd2fst", "-v", vcd.string(), "-f", path.string()};
-      ProcessResult converted;
       try {
-        converted = run_process(command);
-      } catch (const std::runtime_error& error) {
+        run_tool(fmt::format("{}: vcd2fst (is gtkwave installed?)", path.string()), command);
+      } catch (...) {
         std::filesystem::remove(vcd);
-        throw std::runtime_error(
-            fmt::format("{}: {} (is gtkwave installed?)", path.string(), error.what()));
+        throw;
       }
       std::filesystem::remove(vcd);
-      if (!converted.ok())
-        throw std::runtime_error(
-            fmt::format("{}: vcd2fst failed ({}, is gtkwave installed?):\n{}\n{}", path.string(),
-                        converted.status_text(), command_line_text(command), converted.output));
     } else {
       sim_.waves().write_vcd(path, comment);
     }

@@ -135,4 +135,19 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
   return result;
 }
 
+void run_tool(const std::string& what, const std::vector<std::string>& argv) {
+  ProcessResult result;
+  try {
+    result = run_process(argv);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(fmt::format("{} failed: {}", what, error.what()));
+  }
+  if (result.signal != 0)
+    throw std::runtime_error(fmt::format("{} failed ({}):\n{}\n{}", what, result.status_text(),
+                                         command_line_text(argv), result.output));
+  if (!result.ok())
+    throw std::runtime_error(
+        fmt::format("{} failed:\n{}\n{}", what, command_line_text(argv), result.output));
+}
+
 }  // namespace threefold

@@ -28,4 +28,10 @@ ProcessResult run_process(const std::vector<std::string>& argv);
 // argv joined with spaces, for messages only (never run).
 std::string command_line_text(const std::vector<std::string>& argv);
 
+// Runs a build tool, argv[0] with the arguments argv[1...] and no shell (run_process);
+// std::runtime_error "WHAT failed:\nCOMMAND\nOUTPUT" when it fails ("WHAT failed (killed by signal
+// N ...):" when a signal ended it, "WHAT failed: cannot start PROGRAM: ..." when it cannot be
+// started), COMMAND being argv joined with spaces.
+void run_tool(const std::string& what, const std::vector<std::string>& argv);
+
 }  // namespace threefold

@@ -62,19 +62,4 @@ void* SharedObject::symbol(const char* name) const {
   return address;
 }
 
-void run_build_command(const std::string& what, const std::vector<std::string>& argv) {
-  ProcessResult result;
-  try {
-    result = run_process(argv);
-  } catch (const std::runtime_error& error) {
-    throw std::runtime_error(fmt::format("{} failed: {}", what, error.what()));
-  }
-  if (result.signal != 0)
-    throw std::runtime_error(fmt::format("{} failed ({}):\n{}\n{}", what, result.status_text(),
-                                         command_line_text(argv), result.output));
-  if (!result.ok())
-    throw std::runtime_error(
-        fmt::format("{} failed:\n{}\n{}", what, command_line_text(argv), result.output));
-}
-
 }  // namespace threefold

@@ -42,10 +42,4 @@ class SharedObject {
   bool was_cached_;
 };
 
-// Runs a build tool, argv[0] with the arguments argv[1...] and no shell (run_process);
-// std::runtime_error "WHAT failed:\nCOMMAND\nOUTPUT" when it fails ("WHAT failed (killed by signal
-// N ...):" when a signal ended it, "WHAT failed: cannot start PROGRAM: ..." when it cannot be
-// started), COMMAND being argv joined with spaces.
-void run_build_command(const std::string& what, const std::vector<std::string>& argv);
-
 }  // namespace threefold

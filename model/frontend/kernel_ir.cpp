@@ -132,20 +132,11 @@ KernelIr compile_kernel_ir(const std::filesystem::path& source,
   command.insert(command.end(), {"-I" + kernels_dir.string(), "-I" + source.parent_path().string(),
                                  source.string(), "-o", bitcode.string()});
   for (const auto& [name, value] : defines) command.push_back(fmt::format("-D{}={}", name, value));
-  ProcessResult clang;
   try {
-    clang = run_process(command);
-  } catch (const std::runtime_error& error) {
+    run_tool(fmt::format("clang's build of {} for the model", source.string()), command);
+  } catch (...) {
     std::filesystem::remove_all(work);
-    throw std::runtime_error(
-        fmt::format("clang could not compile {} for the model: {}", source.string(), error.what()));
-  }
-  if (!clang.ok()) {
-    std::filesystem::remove_all(work);
-    throw std::runtime_error(
-        fmt::format("clang could not compile {} for the model{}:\n{}\n{}", source.string(),
-                    clang.signal != 0 ? " (" + clang.status_text() + ")" : std::string(),
-                    command_line_text(command), clang.output));
+    throw;
   }
   KernelIr ir;
   ir.source = source;

@@ -16,6 +16,7 @@
 #include "frontend/kernel_ir.hpp"
 #include "native/instrument.hpp"
 #include "support/content_hash.hpp"
+#include "support/run_process.hpp"
 #include "support/source_paths.hpp"
 #include "support/text_file.hpp"
 
@@ -50,13 +51,13 @@ void compile_to_shared_object(llvm::Module& module, const std::filesystem::path&
     if (error) throw std::runtime_error(fmt::format("{}.bc: {}", stem.string(), error.message()));
     llvm::WriteBitcodeToFile(module, out);
   }
-  run_build_command("native kernel build",
+  run_tool("native kernel build",
                     {"llc-15", "-O2", "-relocation-model=pic", "-filetype=obj",
                      stem.string() + ".bc", "-o", stem.string() + ".o"});
   std::vector<std::string> link{"gcc", "-O2", "-fPIC", "-fexceptions", "-shared", "-Wl,-Bsymbolic"};
   for (const auto& shim : shims) link.push_back(shim.string());
   link.insert(link.end(), {stem.string() + ".o", "-o", stem.string() + ".so", "-lm"});
-  run_build_command("native kernel link", link);
+  run_tool("native kernel link", link);
 }
 
 std::shared_ptr<NativeModule> load_design_module(const std::string& design,

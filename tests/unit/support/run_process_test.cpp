@@ -56,9 +56,9 @@ TEST(RunProcess, NamesAProgramThatCannotBeStarted) {
 }
 
 TEST(RunBuildCommand, ShowsTheCommandAndTheToolsOutput) {
-  EXPECT_NO_THROW(run_build_command("true", {"true"}));
+  EXPECT_NO_THROW(run_tool("true", {"true"}));
   try {
-    run_build_command("thing build", {"threefold-no-such-compiler"});
+    run_tool("thing build", {"threefold-no-such-compiler"});
     FAIL() << "no exception";
   } catch (const std::runtime_error& error) {
     EXPECT_EQ(std::string(error.what()),
@@ -66,14 +66,14 @@ TEST(RunBuildCommand, ShowsTheCommandAndTheToolsOutput) {
               "directory");
   }
   try {
-    run_build_command("thing build", {"sh", "-c", "echo broken >&2; exit 1"});
+    run_tool("thing build", {"sh", "-c", "echo broken >&2; exit 1"});
     FAIL() << "no exception";
   } catch (const std::runtime_error& error) {
     EXPECT_EQ(std::string(error.what()),
               "thing build failed:\nsh -c echo broken >&2; exit 1\nbroken\n");
   }
   try {
-    run_build_command("thing build", {"sh", "-c", "kill -KILL $$"});
+    run_tool("thing build", {"sh", "-c", "kill -KILL $$"});
     FAIL() << "no exception";
   } catch (const std::runtime_error& error) {
     EXPECT_EQ(std::string(error.what()),
