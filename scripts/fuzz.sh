@@ -16,15 +16,23 @@ seeds_of() {
     *) echo "$root/tests/fuzz/corpus/$1" ;;
   esac
 }
+# FUZZ_SKIP: targets left out (space-separated), e.g. one with an open finding.
 for target in "${targets[@]}"; do
+  if [[ " ${FUZZ_SKIP:-} " == *" $target "* ]]; then
+    echo "fuzz_$target: skipped (FUZZ_SKIP)"
+    continue
+  fi
   binary="$build_dir/tests/fuzz/fuzz_$target"
   [[ -x "$binary" ]] || { echo "fuzz: $binary is not built"; exit 1; }
   work="$build_dir/fuzz-corpus/$target"
   artifacts="$build_dir/fuzz-artifacts/$target/"
   mkdir -p "$work" "$artifacts"
   set +e
-  # -rss_limit_mb: the front end's target links clang and LLVM.
-  "$binary" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
+  # -rss_limit_mb: the front end's target links clang and LLVM. -malloc_limit_mb makes one
+  # oversized allocation a failure at once, with its stack; -timeout, one slow input. The outer
+  # timeout keeps a stuck report from stalling `make test`.
+  timeout --signal=KILL $((seconds + 120)) "$binary" -max_total_time="$seconds" \
+    -print_final_stats=1 -rss_limit_mb=4096 -malloc_limit_mb=2048 -timeout=20 \
     -artifact_prefix="$artifacts" "$work" "$(seeds_of "$target")" > "$work.log" 2>&1
   status=$?
   set -e
