@@ -4,10 +4,9 @@ FUZZ_DIR ?= build-fuzz
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
 FUZZ_SMOKE_SECONDS ?= 5
-# Open findings, issue 16: fuzz_testbench drives the testbench reader past 2 GB of memory within
-# seconds; fuzz_frontend crashes in ~Preprocessor (tests/fuzz/open_findings/). Not fixed yet;
-# `make fuzz` still runs both.
-FUZZ_SMOKE_SKIP ?= testbench frontend
+# Open finding, issue 16: fuzz_testbench drives the testbench reader past 1.5 GB of memory within
+# a few thousand inputs (the input is not captured yet); `make fuzz` still runs it.
+FUZZ_SMOKE_SKIP ?= testbench
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
 .PHONY: all setup configure build demo test test-fast bench cosim fuzz fuzz-build format clean

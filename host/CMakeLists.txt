@@ -80,6 +80,7 @@ add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
 add_library(threefold_designs STATIC
   designs/design_config.cpp
   backends/kernel_arguments.cpp
+  backends/unread_channels.cpp
   designs/seed_designs.cpp
   golden/golden_backend.cpp
   golden/golden_library.cpp

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a fuzz build (tests/fuzz) for SECONDS each, from its seeds plus
 # what earlier runs found (kept under the build folder). The readers' seeds are in
-# tests/fuzz/corpus/<target>/; the others start from the repo's own files of their kind.
+# tests/fuzz/corpus/<target>/; the others start from the repo's own files of their kind. Each
+# target first reruns its earlier findings, tests/fuzz/regressions/<target>/.
 # Exit 1 at the first target that finds a failure; its reproducer stays in the build folder.
 set -euo pipefail
 build_dir=$1
@@ -27,6 +28,13 @@ for target in "${targets[@]}"; do
   work="$build_dir/fuzz-corpus/$target"
   artifacts="$build_dir/fuzz-artifacts/$target/"
   mkdir -p "$work" "$artifacts"
+  # What earlier fuzzing found (tests/fuzz/regressions/<target>/), each run once first.
+  regressions="$root/tests/fuzz/regressions/$target"
+  if [[ -d "$regressions" ]] && ! "$binary" "$regressions"/* > "$work.regressions.log" 2>&1; then
+    grep -E '^(==[0-9]+==|SUMMARY|.*runtime error)' "$work.regressions.log" | head -20 || true
+    echo "fuzz_$target: an earlier finding fails again: $work.regressions.log"
+    exit 1
+  fi
   set +e
   # -rss_limit_mb: the front end's target links clang and LLVM. -malloc_limit_mb makes one
   # oversized allocation a failure at once, with its stack; -timeout, one slow input. The outer

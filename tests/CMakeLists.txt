@@ -219,6 +219,9 @@ foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 loc
 endforeach()
 testbench_golden(autorun_deadlock 4)
 testbench_golden(wait_deadlock 4)
+# A channel whose reader is never launched: golden and ir (no bound) see it end fuller than its
+# depth, the model sees the writer block; a deadlock on every build (issue 16's fault table).
+testbench_golden(channel_never_read 4)
 testbench_golden(syntax_error 1)
 testbench_golden(hdl_function_unmodelled 1)
 testbench_golden(argument_mismatch 1)
@@ -250,6 +253,8 @@ testbench_pocl_golden(local_channel_groups 1 --targets pocl --timeout 30)
 # pocl alone (golden stops first): its own deadlock report, and a kernel that never ends.
 testbench_pocl_golden(autorun_deadlock 4 --targets pocl --timeout 30)
 testbench_pocl_golden(wait_deadlock 4 --targets pocl --timeout 30)
+testbench_pocl_golden(channel_never_read 4 --targets pocl --timeout 30)
+testbench_pocl_golden(autorun_never_idle 5 --targets pocl --timeout 2)
 testbench_pocl_golden(spin_forever 5 --targets pocl --timeout 2)
 # ---- end: users' kernels on pocl --------------------------------------------------------------
 # DESIGN 8: no folder includes from a layer above it.
@@ -306,6 +311,12 @@ testbench_command(sdk_spin_forever_model 5 testbench_spin_forever_model
                   run --testbench ${tb}/spin_forever.yaml --target model --max-cycles 20000000)
 testbench_command(sdk_spin_forever_golden 5 ""
                   run --testbench ${tb}/spin_forever.yaml --target golden --timeout 2)
+# An autorun kernel that never waits on a channel: the launches end but the run cannot, so the
+# model stops at --max-cycles naming it and its channel call, golden at --timeout: exit 5.
+testbench_command(sdk_autorun_never_idle_model 5 testbench_autorun_never_idle_model
+                  run --testbench ${tb}/autorun_never_idle.yaml --target model --max-cycles 1000000)
+testbench_command(sdk_autorun_never_idle_golden 5 ""
+                  run --testbench ${tb}/autorun_never_idle.yaml --target golden --timeout 2)
 # An out-of-bounds write is reported with kernel, buffer, index and line (golden, then the model).
 testbench_command(sdk_out_of_bounds_golden 1 testbench_out_of_bounds_golden
                   run --testbench ${tb}/out_of_bounds.yaml --target golden)

@@ -1,12 +1,16 @@
 #include "golden/sdk_golden_backend.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstring>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "backends/kernel_arguments.hpp"
+#include "backends/unread_channels.hpp"
 #include "native/sdk_native_build.hpp"
 #include "runtime/bounds_check.hpp"
 #include "runtime/thread_runtime.hpp"
@@ -50,9 +54,11 @@ class SdkThreadBackend final : public KernelBackend {
     runtime::set_access_sites(std::move(access_sites));
     for (const model::ChannelInfo& c : native_.program.channels) {
       auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
-      for (uint64_t i = 0; i < c.elements(); ++i)
+      for (uint64_t i = 0; i < c.elements(); ++i) {
         runtime_.declare_channel(base + i * c.payload_bytes, c.element_name(i),
                                  int(c.payload_bytes));
+        depth_of_[c.element_name(i)] = c.depth;
+      }
     }
     std::vector<runtime::Site> sites;
     for (const model::RuntimeSite& s : native_.sites)
@@ -87,6 +93,7 @@ class SdkThreadBackend final : public KernelBackend {
     const auto entries = native_.entries_of(launch.kernel);
     const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
     if (entries.empty() || !kernel) throw std::invalid_argument("no kernel " + launch.kernel);
+    launched_.insert(launch.kernel);
     // A single-work-item launch starts every compute unit; golden gives each its id at run time.
     const int units = !launch.range && !ir_ ? kernel->total_compute_units() : 1;
     std::vector<std::unique_ptr<PreparedLaunch>> invocations;
@@ -145,6 +152,7 @@ class SdkThreadBackend final : public KernelBackend {
         out.insert(out.end(), value.begin(), value.end());
       }
     }
+    refuse_fills_beyond_depth();
     result.warnings = runtime_.leftover_warnings();
     result.channel_max_fill = runtime_.channel_max_fill();
     return result;
@@ -152,6 +160,33 @@ class SdkThreadBackend final : public KernelBackend {
 
  private:
   using Entry = void(void**);
+
+  // Channels here have no bound (backends/unread_channels.hpp).
+  void refuse_fills_beyond_depth() const {
+    std::vector<UnreadChannel> left;
+    for (const runtime::ThreadRuntime::Leftover& l : runtime_.leftovers()) {
+      const auto depth = depth_of_.find(l.channel);
+      if (depth == depth_of_.end()) continue;
+      std::set<std::string> readers, writers;
+      for (const model::RuntimeSite& site : native_.sites) {
+        if (site.channel != l.channel) continue;
+        const bool read = site.operation.find("read") != std::string::npos;
+        const bool launched = launched_.count(site.function) > 0;
+        if (read)
+          readers.insert(fmt::format("{} at {}{}", display_name(site.function), site.location,
+                                     launched ? "" : ", never launched"));
+        else if (launched)
+          writers.insert(fmt::format("{} at {}", display_name(site.function), site.location));
+      }
+      left.push_back(
+          {l.channel, depth->second, l.values,
+           writers.empty() ? fmt::format("{}", fmt::join(l.writers, ", "))
+                           : fmt::format("{}", fmt::join(writers, "; ")),
+           readers.empty() ? std::string("none") : fmt::format("{}", fmt::join(readers, "; "))});
+    }
+    if (const auto beyond = beyond_depth(std::move(left)); !beyond.empty())
+      throw runtime::DeadlockError(board_deadlock_report(beyond, "here channels have no bound"));
+  }
   // Per queue, its launches in order, each as its invocations (one per compute unit).
   using Queues = std::map<int, std::vector<std::vector<std::unique_ptr<PreparedLaunch>>>>;
 
@@ -255,6 +290,8 @@ class SdkThreadBackend final : public KernelBackend {
   std::vector<Queues> phases_ = std::vector<Queues>(1);  // the launches between barriers
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::vector<HostStream> drains_;
+  std::map<std::string, int> depth_of_;  // per channel element: its declared depth
+  std::set<std::string> launched_;
 };
 
 }  // namespace

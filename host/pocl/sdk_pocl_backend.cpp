@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "backends/unread_channels.hpp"
 #include "pocl/opencl_device.hpp"
 #include "pocl/sdk_pocl_analysis.hpp"
 #include "pocl/sdk_pocl_rings.hpp"
@@ -298,19 +299,54 @@ class SdkPoclBackend final : public KernelBackend {
       if (!stream.host_writes)
         result.stream_outputs[stream.name] =
             run.rings->pop(ring_of_stream(stream.name), stream.count);
+    std::vector<UnreadChannel> left;
     for (size_t i = 0; i < run.rings->size(); ++i) {
       const PoclRingState state = run.rings->state(i);
-      if (state.fill() > 0)
+      if (state.fill() > 0) {
         result.warnings.push_back(
             fmt::format("channel {}: {} left", run.rings->spec(i).name, values(state.fill())));
+        if (const auto depth = declared_depth(run.rings->spec(i).name))
+          left.push_back(unread(run.rings->spec(i).name, *depth, state.fill(), ring_channels_[i],
+                                run.invocations));
+      }
       result.channel_max_fill[run.rings->spec(i).name] = int(state.max_fill);
     }
+    // Rings round the depth up to a power of two (backends/unread_channels.hpp).
+    if (const auto beyond = beyond_depth(std::move(left)); !beyond.empty())
+      throw runtime::DeadlockError(board_deadlock_report(
+          beyond, "PoCL's rings round depths up, and writers here did not stop"));
     result.warnings.insert(result.warnings.end(), late_warnings_.begin(), late_warnings_.end());
     return result;
   }
 
  private:
   const model::SdkProgram& program() const { return module_.program; }
+
+  std::optional<int> declared_depth(const std::string& element) const {
+    for (const model::ChannelInfo& c : program().channels)
+      for (uint64_t i = 0; i < c.elements(); ++i)
+        if (c.element_name(i) == element) return c.depth;
+    return std::nullopt;
+  }
+
+  UnreadChannel unread(const std::string& element, int depth, size_t values,
+                       const std::string& channel,
+                       const std::vector<Invocation>& invocations) const {
+    std::set<std::string> launched, readers, writers;
+    for (const Invocation& invocation : invocations) launched.insert(invocation.kernel->name);
+    for (const PoclChannelSite& site : facts_.sites) {
+      if (site.channel != channel) continue;
+      const bool ran = launched.count(site.function) > 0;
+      if (site.read)
+        readers.insert(fmt::format("{} at {}:{}{}", site.function, site.file, site.line,
+                                   ran ? "" : ", never launched"));
+      else if (ran)
+        writers.insert(fmt::format("{} at {}:{}", site.function, site.file, site.line));
+    }
+    return {element, depth, values,
+            writers.empty() ? std::string("the host") : fmt::format("{}", fmt::join(writers, "; ")),
+            readers.empty() ? std::string("none") : fmt::format("{}", fmt::join(readers, "; "))};
+  }
 
   // Refuses what PoCL would answer per compute unit and golden per work-item.
   void check_compute_units(const model::KernelInfo& kernel) {

@@ -21,6 +21,7 @@ namespace threefold::model {
 
 struct CycleSimEvents {
   sc_core::sc_event kernels_done;
+  sc_core::sc_event autorun_blocked;  // an autorun kernel has begun to wait on a channel
 };
 
 namespace {
@@ -277,6 +278,7 @@ void CycleSim::stall(Kernel& k, Channel& c, bool write, int site) {
   k.blocked_write = write;
   k.blocked_site = site;
   set_state(k, write ? stalled_write : stalled_read, &c);
+  if (k.autorun) events_->autorun_blocked.notify(sc_core::SC_ZERO_TIME);
   const uint64_t start = now_cycles();
   sc_core::wait(c.changed);
   current_ = &k;
@@ -513,6 +515,35 @@ void CycleSim::stop_autorun() {
   for (auto& [address, c] : channels_) c->changed.notify(sc_core::SC_ZERO_TIME);
 }
 
+// The launches are over; the run ends once every autorun kernel waits on a channel, on the
+// cycle the last one begins to. One that keeps running never lets the run end: it is stopped at
+// --max-cycles (RunawayError), named, instead of being cut off unseen.
+void CycleSim::wait_for_autorun_to_block() {
+  const auto running = [&] {
+    std::vector<std::string> names;
+    for (const auto& [name, k] : kernels_)
+      if (k->autorun && k->live && !k->blocked_on) names.push_back(name);
+    return names;
+  };
+  for (std::vector<std::string> names = running(); !names.empty(); names = running()) {
+    if (options_.max_cycles != 0 && now_cycles() > options_.max_cycles)
+      throw RunawayError(fmt::format(
+          "the run passed --max-cycles {} at cycle {} ({:.3f} us): the launches ended but the "
+          "autorun kernels {} never went idle (an autorun kernel ends a run waiting to read a "
+          "channel)",
+          options_.max_cycles, now_cycles(), double(now_cycles()) / options_.clock_mhz,
+          fmt::join(names, ", ")));
+    host_blocked_ = true;
+    host_blocked_on_ = fmt::format("the autorun kernels {} to go idle", fmt::join(names, ", "));
+    const uint64_t limit = options_.max_cycles == 0 ? uint64_t(1) << 40 : options_.max_cycles;
+    const uint64_t until_limit = limit >= now_cycles() ? limit - now_cycles() + 1 : 1;
+    sc_core::wait(sc_core::sc_time(double(until_limit * period_ps_), sc_core::SC_PS),
+                  events_->autorun_blocked);
+    host_blocked_ = false;
+    if (aborting_) throw SimulationAborted{};
+  }
+}
+
 void CycleSim::wait_kernel(const std::string& name) {
   const auto found = kernels_.find(name);
   if (found == kernels_.end()) return;
@@ -594,6 +625,7 @@ void CycleSim::run(std::function<void()> host) {
             host_blocked_ = false;
             if (aborting_) throw SimulationAborted{};
           }
+          wait_for_autorun_to_block();
         } catch (const SimulationAborted&) {
         } catch (...) {
           host_error = std::current_exception();
@@ -671,11 +703,13 @@ void CycleSim::report_deadlock() {
   std::string text = fmt::format("deadlock at cycle {} ({:.3f} us): every live kernel is blocked\n",
                                  cycle, double(cycle) / options_.clock_mhz);
   for (const BlockedCall& b : blocked)
-    text += fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n",
-                        b.waiter, b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
-                        b.waits_for_finished ? " (which has finished: is an end packet missing?)"
-                        : b.waits_for_unlaunched ? " (not launched: the host launches it later)"
-                                                 : "");
+    text +=
+        fmt::format("  {} blocked on {} of channel {} ({}/{}) at {}, waiting for {}{}\n", b.waiter,
+                    b.operation, b.channel, b.fill, b.depth, b.location, b.waits_for,
+                    b.waits_for_finished ? " (which has finished: is an end packet missing?)"
+                    : b.waits_for_unlaunched
+                        ? " (not launched: the host waits before it launches it, if it ever does)"
+                        : "");
   if (host_blocked_) {
     text += fmt::format("  host waiting for {}\n", host_blocked_on_);
     blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});
@@ -720,6 +754,11 @@ std::vector<ChannelStats> CycleSim::channel_stats() const {
   const uint64_t now = cycles_since_start();
   for (const auto& [address, c] : channels_) {
     ChannelStats s = c->stats;
+    if (s.cycles_at_fill.empty()) {  // declared, never used: empty all along
+      s.name = c->name;
+      s.depth = c->depth;
+      s.cycles_at_fill.assign(size_t(std::max(c->depth, 1)) + 1, 0);
+    }
     if (now > c->last_change_cycle) s.cycles_at_fill[c->queue.size()] += now - c->last_change_cycle;
     stats.push_back(s);
   }

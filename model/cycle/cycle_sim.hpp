@@ -197,6 +197,7 @@ class CycleSim {
   void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
   void push(Channel& c, const void* value, int bytes, uint64_t origin_cycle);
   void stop_autorun();
+  void wait_for_autorun_to_block();
   Kernel& kernel_named(const std::string& name);
   void spawn_kernel(Kernel& k, std::function<void()> body, bool autorun);
   void check_cycle_limit(const Kernel& k, const std::string& where);

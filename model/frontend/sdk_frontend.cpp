@@ -280,7 +280,18 @@ class ProgramCollector : public clang::ASTConsumer,
 
   void HandleTranslationUnit(clang::ASTContext& context) override {
     context_ = &context;
-    TraverseDecl(context.getTranslationUnitDecl());
+    // A program clang refused is not collected: its declarations may be invalid.
+    if (context.getDiagnostics().hasErrorOccurred()) return;
+    // fail() throws, and is caught here: an exception must never unwind through clang's own
+    // frames (built without exceptions, they skip their clean-ups and leave the preprocessor
+    // to crash in its destructor). The error goes out as one of clang's diagnostics.
+    try {
+      TraverseDecl(context.getTranslationUnitDecl());
+    } catch (const CollectorError& e) {
+      auto& diagnostics = context.getDiagnostics();
+      diagnostics.Report(e.loc, diagnostics.getCustomDiagID(clang::DiagnosticsEngine::Error, "%0"))
+          << e.message;
+    }
   }
 
   bool VisitFunctionDecl(clang::FunctionDecl* f) {
@@ -348,9 +359,12 @@ class ProgramCollector : public clang::ASTConsumer,
     return result.Val.getInt().getExtValue();
   }
 
+  struct CollectorError {
+    clang::SourceLocation loc;
+    std::string message;
+  };
   [[noreturn]] void fail(clang::SourceLocation loc, const std::string& message) const {
-    const SourceLocation l = location_of(context_->getSourceManager(), loc);
-    throw FrontendError(fmt::format("{}:{}:{}: error: {}", l.file, l.line, l.column, message));
+    throw CollectorError{loc, message};
   }
 
   int64_t integer_arg(const Annotation& a, size_t i, clang::SourceLocation loc) const {
@@ -575,13 +589,7 @@ Attempt compile_once(const SdkSource& source,
   struct Reset {
     ~Reset() { current_attributes = nullptr; }
   } reset;
-  bool ok = false;
-  try {
-    ok = ci.ExecuteAction(action);
-  } catch (const FrontendError& e) {
-    out << e.what() << "\n";
-    ok = false;
-  }
+  const bool ok = ci.ExecuteAction(action);  // throws nothing: see HandleTranslationUnit
   out.flush();
   attempt.failed = !ok || ci.getDiagnostics().hasErrorOccurred();
   if (!attempt.failed) attempt.module = action.takeModule();

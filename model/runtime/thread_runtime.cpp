@@ -379,12 +379,18 @@ std::string ThreadRuntime::timeout_message(std::chrono::milliseconds limit) cons
   return message;
 }
 
-std::vector<std::string> ThreadRuntime::leftover_warnings() const {
+std::vector<ThreadRuntime::Leftover> ThreadRuntime::leftovers() const {
   std::lock_guard lock(mutex_);
-  std::vector<std::string> warnings;
+  std::vector<Leftover> left;
   for (const Channel* ch : declaration_order_)
-    if (ch->fill > 0)
-      warnings.push_back(fmt::format("channel {}: {} left", ch->name, values(ch->fill)));
+    if (ch->fill > 0) left.push_back({ch->name, ch->fill, ch->writers});
+  return left;
+}
+
+std::vector<std::string> ThreadRuntime::leftover_warnings() const {
+  std::vector<std::string> warnings;
+  for (const Leftover& l : leftovers())
+    warnings.push_back(fmt::format("channel {}: {} left", l.channel, values(l.values)));
   return warnings;
 }
 

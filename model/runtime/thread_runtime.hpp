@@ -115,6 +115,12 @@ class ThreadRuntime {
 
   // Channels with data left, in declaration order: "channel x: 3 values left".
   std::vector<std::string> leftover_warnings() const;
+  struct Leftover {
+    std::string channel;
+    size_t values = 0;
+    std::vector<std::string> writers;
+  };
+  std::vector<Leftover> leftovers() const;
   // The largest number of values each channel held at once.
   std::map<std::string, int> channel_max_fill() const;
 

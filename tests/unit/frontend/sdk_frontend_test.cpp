@@ -152,6 +152,36 @@ TEST(SdkFrontend, PrintsSyntaxErrorsAsACompilerDoes) {
   }
 }
 
+TEST(SdkFrontend, RefusesWhatTheSdkRefusesAsADiagnosticAtItsLine) {
+  try {
+    compile("autorun_with_arguments.cl");
+    FAIL() << "no error";
+  } catch (const FrontendError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind(sdk_kernel("autorun_with_arguments.cl").string() +
+                             ":5:15: error: autorun kernel 'starts_itself' cannot have arguments",
+                         0),
+              0u)
+        << text;
+  }
+}
+
+// What fuzzing found (tests/fuzz/regressions/frontend/): each input is refused with diagnostics
+// or compiles; none crashes. The fuzz build runs them under the sanitizers as well.
+TEST(SdkFrontend, FuzzFindingsAreRefusedNotCrashes) {
+  const auto dir = threefold::test::source_dir() / "tests" / "fuzz" / "regressions" / "frontend";
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++inputs;
+    try {
+      compile_sdk_source({entry.path(), {}, {}, {}});
+    } catch (const FrontendError& e) {
+      EXPECT_NE(std::string(e.what()).find("error:"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(inputs, 0);
+}
+
 TEST(SdkFrontend, ReadsDefinesAsAocTakesThem) {
   const SdkModule m = compile("compute_units.cl", {{"CONSUMERS", "2"}});
   EXPECT_EQ(m.program.channel("work")->extents, (std::vector<uint64_t>{2}));
