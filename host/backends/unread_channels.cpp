@@ -1,10 +1,33 @@
 #include "backends/unread_channels.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
 namespace threefold {
+
+std::optional<int> declared_depth(const model::SdkProgram& program, const std::string& element) {
+  for (const model::ChannelInfo& c : program.channels)
+    for (uint64_t i = 0; i < c.elements(); ++i)
+      if (c.element_name(i) == element) return c.depth;
+  return std::nullopt;
+}
+
+UnreadChannel unread_channel(std::string channel, int depth, size_t values,
+                             const std::vector<ChannelEnd>& ends) {
+  std::set<std::string> readers, writers;
+  for (const ChannelEnd& end : ends) {
+    if (end.read)
+      readers.insert(fmt::format("{} at {}{}", end.kernel, end.location,
+                                 end.launched ? "" : ", never launched"));
+    else if (end.launched)
+      writers.insert(fmt::format("{} at {}", end.kernel, end.location));
+  }
+  return {std::move(channel), depth, values,
+          writers.empty() ? std::string("the host") : fmt::format("{}", fmt::join(writers, "; ")),
+          readers.empty() ? std::string("none") : fmt::format("{}", fmt::join(readers, "; "))};
+}
 
 std::vector<UnreadChannel> beyond_depth(std::vector<UnreadChannel> left) {
   std::erase_if(left,

@@ -1,11 +1,10 @@
 #include "golden/sdk_golden_backend.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstring>
-#include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -54,11 +53,9 @@ class SdkThreadBackend final : public KernelBackend {
     runtime::set_access_sites(std::move(access_sites));
     for (const model::ChannelInfo& c : native_.program.channels) {
       auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
-      for (uint64_t i = 0; i < c.elements(); ++i) {
+      for (uint64_t i = 0; i < c.elements(); ++i)
         runtime_.declare_channel(base + i * c.payload_bytes, c.element_name(i),
                                  int(c.payload_bytes));
-        depth_of_[c.element_name(i)] = c.depth;
-      }
     }
     std::vector<runtime::Site> sites;
     for (const model::RuntimeSite& s : native_.sites)
@@ -165,28 +162,20 @@ class SdkThreadBackend final : public KernelBackend {
   void refuse_fills_beyond_depth() const {
     std::vector<UnreadChannel> left;
     for (const runtime::ThreadRuntime::Leftover& l : runtime_.leftovers()) {
-      const auto depth = depth_of_.find(l.channel);
-      if (depth == depth_of_.end()) continue;
-      std::set<std::string> readers, writers;
-      for (const model::RuntimeSite& site : native_.sites) {
-        if (site.channel != l.channel) continue;
-        const bool read = site.operation.find("read") != std::string::npos;
-        const bool launched = launched_.count(site.function) > 0;
-        if (read)
-          readers.insert(fmt::format("{} at {}{}", display_name(site.function), site.location,
-                                     launched ? "" : ", never launched"));
-        else if (launched)
-          writers.insert(fmt::format("{} at {}", display_name(site.function), site.location));
-      }
-      left.push_back(
-          {l.channel, depth->second, l.values,
-           writers.empty() ? fmt::format("{}", fmt::join(l.writers, ", "))
-                           : fmt::format("{}", fmt::join(writers, "; ")),
-           readers.empty() ? std::string("none") : fmt::format("{}", fmt::join(readers, "; "))});
+      const std::optional<int> depth = declared_depth(native_.program, l.channel);
+      if (!depth) continue;
+      std::vector<ChannelEnd> ends;
+      for (const model::RuntimeSite& site : native_.sites)
+        if (site.channel == l.channel)
+          ends.push_back({display_name(site.function), site.location,
+                          site.operation.find("read") != std::string::npos,
+                          launched_.count(site.function) > 0});
+      left.push_back(unread_channel(l.channel, *depth, l.values, ends));
     }
     if (const auto beyond = beyond_depth(std::move(left)); !beyond.empty())
       throw runtime::DeadlockError(board_deadlock_report(beyond, "here channels have no bound"));
   }
+
   // Per queue, its launches in order, each as its invocations (one per compute unit).
   using Queues = std::map<int, std::vector<std::vector<std::unique_ptr<PreparedLaunch>>>>;
 
@@ -290,7 +279,6 @@ class SdkThreadBackend final : public KernelBackend {
   std::vector<Queues> phases_ = std::vector<Queues>(1);  // the launches between barriers
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::vector<HostStream> drains_;
-  std::map<std::string, int> depth_of_;  // per channel element: its declared depth
   std::set<std::string> launched_;
 };
 

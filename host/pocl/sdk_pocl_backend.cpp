@@ -305,7 +305,7 @@ class SdkPoclBackend final : public KernelBackend {
       if (state.fill() > 0) {
         result.warnings.push_back(
             fmt::format("channel {}: {} left", run.rings->spec(i).name, values(state.fill())));
-        if (const auto depth = declared_depth(run.rings->spec(i).name))
+        if (const auto depth = declared_depth(program(), run.rings->spec(i).name))
           left.push_back(unread(run.rings->spec(i).name, *depth, state.fill(), ring_channels_[i],
                                 run.invocations));
       }
@@ -322,30 +322,17 @@ class SdkPoclBackend final : public KernelBackend {
  private:
   const model::SdkProgram& program() const { return module_.program; }
 
-  std::optional<int> declared_depth(const std::string& element) const {
-    for (const model::ChannelInfo& c : program().channels)
-      for (uint64_t i = 0; i < c.elements(); ++i)
-        if (c.element_name(i) == element) return c.depth;
-    return std::nullopt;
-  }
-
   UnreadChannel unread(const std::string& element, int depth, size_t values,
                        const std::string& channel,
                        const std::vector<Invocation>& invocations) const {
-    std::set<std::string> launched, readers, writers;
+    std::set<std::string> launched;
     for (const Invocation& invocation : invocations) launched.insert(invocation.kernel->name);
-    for (const PoclChannelSite& site : facts_.sites) {
-      if (site.channel != channel) continue;
-      const bool ran = launched.count(site.function) > 0;
-      if (site.read)
-        readers.insert(fmt::format("{} at {}:{}{}", site.function, site.file, site.line,
-                                   ran ? "" : ", never launched"));
-      else if (ran)
-        writers.insert(fmt::format("{} at {}:{}", site.function, site.file, site.line));
-    }
-    return {element, depth, values,
-            writers.empty() ? std::string("the host") : fmt::format("{}", fmt::join(writers, "; ")),
-            readers.empty() ? std::string("none") : fmt::format("{}", fmt::join(readers, "; "))};
+    std::vector<ChannelEnd> ends;
+    for (const PoclChannelSite& site : facts_.sites)
+      if (site.channel == channel)
+        ends.push_back({site.function, fmt::format("{}:{}", site.file, site.line), site.read,
+                        launched.count(site.function) > 0});
+    return unread_channel(element, depth, values, ends);
   }
 
   // Refuses what PoCL would answer per compute unit and golden per work-item.

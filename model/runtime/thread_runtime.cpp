@@ -383,7 +383,7 @@ std::vector<ThreadRuntime::Leftover> ThreadRuntime::leftovers() const {
   std::lock_guard lock(mutex_);
   std::vector<Leftover> left;
   for (const Channel* ch : declaration_order_)
-    if (ch->fill > 0) left.push_back({ch->name, ch->fill, ch->writers});
+    if (ch->fill > 0) left.push_back({ch->name, ch->fill});
   return left;
 }
 

@@ -118,7 +118,6 @@ class ThreadRuntime {
   struct Leftover {
     std::string channel;
     size_t values = 0;
-    std::vector<std::string> writers;
   };
   std::vector<Leftover> leftovers() const;
   // The largest number of values each channel held at once.

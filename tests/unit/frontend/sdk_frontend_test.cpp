@@ -138,32 +138,34 @@ TEST(SdkFrontend, RefusesAChannelIndexUnknownAtCompileTime) {
       << graph.findings[0].message;
 }
 
-TEST(SdkFrontend, PrintsSyntaxErrorsAsACompilerDoes) {
+// The front end's error text for a kernel file it must refuse; empty (and a failure) if it
+// compiles.
+std::string refusal_of(const char* name) {
   try {
-    compile("syntax_error.cl");
-    FAIL() << "no error";
+    compile(name);
   } catch (const FrontendError& e) {
-    const std::string text = e.what();
-    EXPECT_EQ(text.rfind(sdk_kernel("syntax_error.cl").string() +
-                             ":8:39: error: expected ';' at end of declaration",
-                         0),
-              0u)
-        << text;
+    return e.what();
   }
+  ADD_FAILURE() << name << ": no error";
+  return {};
+}
+
+TEST(SdkFrontend, PrintsSyntaxErrorsAsACompilerDoes) {
+  const std::string text = refusal_of("syntax_error.cl");
+  EXPECT_EQ(text.rfind(sdk_kernel("syntax_error.cl").string() +
+                           ":8:39: error: expected ';' at end of declaration",
+                       0),
+            0u)
+      << text;
 }
 
 TEST(SdkFrontend, RefusesWhatTheSdkRefusesAsADiagnosticAtItsLine) {
-  try {
-    compile("autorun_with_arguments.cl");
-    FAIL() << "no error";
-  } catch (const FrontendError& e) {
-    const std::string text = e.what();
-    EXPECT_EQ(text.rfind(sdk_kernel("autorun_with_arguments.cl").string() +
-                             ":5:15: error: autorun kernel 'starts_itself' cannot have arguments",
-                         0),
-              0u)
-        << text;
-  }
+  const std::string text = refusal_of("autorun_with_arguments.cl");
+  EXPECT_EQ(text.rfind(sdk_kernel("autorun_with_arguments.cl").string() +
+                           ":5:15: error: autorun kernel 'starts_itself' cannot have arguments",
+                       0),
+            0u)
+      << text;
 }
 
 // What fuzzing found (tests/fuzz/regressions/frontend/): each input is refused with diagnostics
