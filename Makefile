@@ -4,8 +4,9 @@ FUZZ_DIR ?= build-fuzz
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
 FUZZ_SMOKE_SECONDS ?= 5
-# Open finding, issue 16: fuzz_testbench drives the testbench reader past 1.5 GB of memory within
-# a few thousand inputs (the input is not captured yet); `make fuzz` still runs it.
+# fuzz_testbench's finding (yaml-cpp's LoadAll never ending, tests/fuzz/regressions/testbench/) is
+# fixed; it stays out of the smoke run until a long run of it is clean (issue 16). `make fuzz`
+# runs it.
 FUZZ_SMOKE_SKIP ?= testbench
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 

@@ -397,6 +397,14 @@ TEST(ReadTestbenchErrors, TopLevel) {
             "tb.yaml:3: a testbench file holds one YAML document, this one has more");
 }
 
+// yaml-cpp 0.7's LoadAll never returns on this (it allocates until the process dies); the reader
+// answers at once (the input is kept in tests/fuzz/regressions/testbench/ as well).
+TEST(ReadTestbenchErrors, MalformedYamlThatLoadAllNeverEndsOnIsRefused) {
+  EXPECT_EQ(
+      read_error("- macro: m\n  condition:\n    (a in (\n\"x\",\n    \"y\"\n    )  )  \n    )"),
+      "tb.yaml:4: a testbench file holds one YAML document, this one has more");
+}
+
 TEST(ReadTestbenchErrors, CModels) {
   EXPECT_EQ(read_error("kernel: k.cl\nc_models: model.cl\n"),
             "tb.yaml:2: c_models: expected a list of C model files, got 'model.cl'");
