@@ -79,6 +79,7 @@ add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
 # portability-header kernel files (compiled as C++ at run time).
 add_library(threefold_designs STATIC
   designs/design_config.cpp
+  designs/device_time.cpp
   backends/kernel_arguments.cpp
   backends/unread_channels.cpp
   designs/seed_designs.cpp

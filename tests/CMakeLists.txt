@@ -107,6 +107,11 @@ if(THREEFOLD_FUZZ)
 endif()
 
 # The cycle model against golden on the shared recordings, then (slow) on the bundled scene.
+# Recordings past 2^31 and 2^32 us on every design and build (issue 16).
+threefold_gtest(long_recording_tests AREA long_recording LABEL model TIMEOUT 600 FIXTURE opencl
+  SOURCES integration/long_recording_test.cpp
+  LIBS threefold_runner threefold_sim)
+
 threefold_gtest(model_equivalence_tests AREA model LABEL model TIMEOUT 600
   SOURCES model/model_equivalence_test.cpp
   LIBS threefold_runner)

@@ -39,9 +39,8 @@ std::map<std::string, std::string> KernelConfig::defines() const {
 }
 
 PixelEvent decode_device_event(std::span<const int32_t, AGG_STRIDE> record, bool paper_layout,
-                               Camera camera) {
+                               Camera camera, DeviceTimeUnwrapper& times) {
   PixelEvent e;
-  e.t_us = record[0];
   if (paper_layout) {
     e.x = uint16_t(record[1]);
     e.y = uint16_t(record[2]);
@@ -53,14 +52,16 @@ PixelEvent decode_device_event(std::span<const int32_t, AGG_STRIDE> record, bool
     e.value = record[2];
     e.camera = record[3] == CAMERA_LEFT ? Camera::left : Camera::right;
   }
+  e.t_us = times.full_time(e.camera, record[0]);
   return e;
 }
 
 void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
-                           std::vector<PixelEvent>& into) {
+                           DeviceTimeUnwrapper& times, std::vector<PixelEvent>& into) {
   for (size_t i = 0; i + AGG_STRIDE <= out.size(); i += AGG_STRIDE) {
     if (out[i] == END_MARK) return;
-    into.push_back(decode_device_event(out.subspan(i).first<AGG_STRIDE>(), paper_layout, camera));
+    into.push_back(
+        decode_device_event(out.subspan(i).first<AGG_STRIDE>(), paper_layout, camera, times));
   }
   throw std::runtime_error("kernel output has no END_MARK terminator");
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "designs/device_time.hpp"
 #include "designs/seed_design_list.hpp"  // generated from kernels/stereo/DESIGNS
 #include "stereo/stereo_params.hpp"
 
@@ -41,12 +42,12 @@ struct KernelConfig {
   std::map<std::string, std::string> defines() const;
 };
 
-// One 4-int record of a device's output; `paper_layout` as below.
-PixelEvent decode_device_event(std::span<const int32_t, 4> record, bool paper_layout,
-                               Camera camera);
+// One 4-int record of a device's output, its time made full by `times`; `paper_layout` as below.
+PixelEvent decode_device_event(std::span<const int32_t, 4> record, bool paper_layout, Camera camera,
+                               DeviceTimeUnwrapper& times);
 // Appends the events of an END_MARK-terminated 4-int output buffer; `paper_layout`: (t, x, y, v)
 // of `camera` (simple), else (t, xy, v, camera). Throws when the terminator is missing.
 void collect_device_events(std::span<const int32_t> out, bool paper_layout, Camera camera,
-                           std::vector<PixelEvent>& into);
+                           DeviceTimeUnwrapper& times, std::vector<PixelEvent>& into);
 
 }  // namespace threefold

@@ -10,15 +10,6 @@
 namespace threefold {
 namespace {
 
-void check_times_fit(std::span<const Event> events) {
-  for (size_t i = 0; i < events.size(); ++i) {
-    if (events[i].t_us < 0 || events[i].t_us >= EMPTY_TIME)
-      throw std::runtime_error(
-          fmt::format("event {}: timestamp {} us does not fit the kernels' 32-bit times (0 .. {})",
-                      i, events[i].t_us, EMPTY_TIME - 1));
-  }
-}
-
 // An output buffer large enough for one invocation: each input event adds at most one occupied
 // pixel, and every pixel of both cameras may leave at once.
 size_t output_ints(size_t input_events, const StereoParams& p) {
@@ -124,7 +115,7 @@ namespace {
 // handed to the host's stages.
 void invoke(SeedHost& host, std::vector<int32_t>& input, std::vector<int32_t>& output,
             std::vector<KernelLaunch> launches, uint64_t input_events, bool paper_layout,
-            Camera camera, DesignRun& run) {
+            Camera camera, DeviceTimeUnwrapper& device_times, DesignRun& run) {
   host.input_arrived(input_events);
   const uint64_t origin = host.origin_cycle();
   host.backend().transfer_to_device(input.size() * sizeof(int32_t));
@@ -132,7 +123,7 @@ void invoke(SeedHost& host, std::vector<int32_t>& input, std::vector<int32_t>& o
   host.backend().finish();
   host.backend().transfer_from_device(output.size() * sizeof(int32_t));
   const size_t first = run.device_events.size();
-  collect_device_events(output, paper_layout, camera, run.device_events);
+  collect_device_events(output, paper_layout, camera, device_times, run.device_events);
   host.host_work(first, origin);
 }
 
@@ -147,7 +138,7 @@ void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) 
       for (const Event& e : packet) {
         if (e.camera != camera) continue;
         input.insert(input.end(),
-                     {int32_t(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
+                     {device_time(e.t_us), int32_t(e.x), int32_t(e.y), int32_t(e.polarity)});
       }
       const size_t events = input.size() / EVENT_STRIDE;
       output.assign(output_ints(events, in.params), 0);
@@ -158,13 +149,13 @@ void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) 
                    {buffer_arg(input, "buffer"), int_arg(int32_t(events)),
                     int_arg(in.deadline_us()), buffer_arg(output, "out"), int_arg(int32_t(camera)),
                     int_arg(first), int_arg(last)})},
-             events, true, camera, run);
+             events, true, camera, in.device_times, run);
     }
   }
 }
 
 void pack3(const Event& e, std::vector<int32_t>& into) {
-  into.push_back(int32_t(e.t_us));
+  into.push_back(device_time(e.t_us));
   into.push_back(PACK_XY(int32_t(e.x), int32_t(e.y)));
   into.push_back(PACK_PC(int32_t(e.polarity), int32_t(e.camera)));
 }
@@ -181,7 +172,7 @@ void merged_packets(SeedHost& host, const SeedProgramInput& in, DesignRun& run,
     for (const Event& e : packet) pack3(e, input);
     output.assign(output_ints(packet.size(), in.params), 0);
     invoke(host, input, output, launches_of(k, int32_t(packet.size()), input, output),
-           packet.size(), false, Camera::left, run);
+           packet.size(), false, Camera::left, in.device_times, run);
   }
 }
 
@@ -227,7 +218,7 @@ void hostpipes_program(SeedHost& host, const SeedProgramInput& in, DesignRun& ru
   backend.spawn_host([&] {
     for (const Event& e : in.events) {
       backend.write_stream_value("host_in",
-                                 int4_bytes(int32_t(e.t_us), int32_t(e.x), int32_t(e.y),
+                                 int4_bytes(device_time(e.t_us), int32_t(e.x), int32_t(e.y),
                                             PACK_PC(int32_t(e.polarity), int32_t(e.camera))));
       host.input_arrived(1);
     }
@@ -238,7 +229,7 @@ void hostpipes_program(SeedHost& host, const SeedProgramInput& in, DesignRun& ru
     int32_t record[AGG_STRIDE];
     std::memcpy(record, got.bytes.data(), sizeof record);
     if (record[0] == END_MARK) break;
-    run.device_events.push_back(decode_device_event(record, false, Camera::left));
+    run.device_events.push_back(decode_device_event(record, false, Camera::left, in.device_times));
     host.host_work(run.device_events.size() - 1, got.origin_cycle);
   }
   backend.finish();
@@ -294,7 +285,7 @@ const SeedDesign& seed_design(Design design) {
 
 DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const Event> events,
                           const StereoParams& params, size_t packet_events) {
-  check_times_fit(events);
+  check_device_time_window(events, params.deadline_us);
   const SeedDesign& definition = seed_design(design);
   DesignRun run;
   run.design = design;
@@ -302,7 +293,8 @@ DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const
   run.canonical_order = definition.canonical_order;
   const auto start = std::chrono::steady_clock::now();
   SeedHost host(definition, backend, params, run);
-  const SeedProgramInput input{events, params, packet_events};
+  DeviceTimeUnwrapper device_times(events);
+  const SeedProgramInput input{events, params, packet_events, device_times};
   backend.run_host([&] { definition.host_program(host, input, run); });
   run.backend = backend.wait();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -32,7 +32,8 @@ struct SeedProgramInput {
   std::span<const Event> events;
   const StereoParams& params;
   size_t packet_events;
-  size_t packets() const;  // at least one, even for an empty stream
+  DeviceTimeUnwrapper& device_times;  // full times of what the device returns
+  size_t packets() const;             // at least one, even for an empty stream
   std::span<const Event> packet(size_t k) const;
   int32_t deadline_us() const { return int32_t(params.deadline_us); }
 };
@@ -49,7 +50,8 @@ struct SeedDesign {
 };
 const SeedDesign& seed_design(Design design);
 
-// Throws std::runtime_error when a timestamp does not fit the kernels' 32-bit times.
+// Throws std::runtime_error when the stream does not fit the kernels' epochs of device time
+// (check_device_time_window).
 DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const Event> events,
                           const StereoParams& params, size_t packet_events = default_packet_events);
 

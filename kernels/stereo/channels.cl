@@ -12,6 +12,7 @@ CHANNEL(int4, ca2p, CA2P_DEPTH);
 
 PERSISTENT_ARRAY(short, rpol, NUM_SCR * FRAME_PIXELS);
 PERSISTENT_ARRAY(int, rtime, NUM_SCR * FRAME_PIXELS);
+PERSISTENT_ARRAY(int, lastTs, NUM_SCR);
 PERSISTENT_ARRAY(int, levels, NUM_SCR * FRAME_PIXELS);
 
 void expireOlderThan(CHANNEL_ACCESS int scr, int thr, STATE_PTR short* rpol, STATE_PTR int* rtime) {
@@ -35,17 +36,21 @@ __kernel void combinedAggregator(CHANNEL_ACCESS __global const int* restrict buf
                                  int aggregationTime, int initialize, int flush) {
   KERNEL_MEMORY(short, rpol, NUM_SCR * FRAME_PIXELS);
   KERNEL_MEMORY(int, rtime, NUM_SCR * FRAME_PIXELS);
+  KERNEL_MEMORY(int, lastTs, NUM_SCR);
   if (initialize == 1) {
     for (int i = 0; i < NUM_SCR * FRAME_PIXELS; i++) {
       rpol[i] = 0;
       rtime[i] = EMPTY_TIME;
     }
+    for (int i = 0; i < NUM_SCR; i++) lastTs[i] = 0;
   }
   for (int i = 0; i < size; i++) {
     const int ts = buffer[i * PACKED_EVENT_STRIDE + 0];
     const int xy = buffer[i * PACKED_EVENT_STRIDE + 1];
     const int pc = buffer[i * PACKED_EVENT_STRIDE + 2];
     const int scr = UNPACK_CAM(pc);
+    followEpoch(scr, ts, lastTs[scr], rtime);
+    lastTs[scr] = ts;
     expireOlderThan(WITH_CHANNELS scr, ts - aggregationTime, rpol, rtime);
     const int p = scr * FRAME_PIXELS + UNPACK_Y(xy) * IMG_W + UNPACK_X(xy);
     rpol[p] += UNPACK_P(pc);

@@ -10,6 +10,7 @@
 
 PERSISTENT_ARRAY(short, rpol, NUM_SCR * FRAME_PIXELS);
 PERSISTENT_ARRAY(int, rtime, NUM_SCR * FRAME_PIXELS);
+PERSISTENT_ARRAY(int, lastTs, NUM_SCR);
 
 int expireOlderThan(int scr, int thr, __global int* restrict out, int lpe, STATE_PTR short* rpol,
                     STATE_PTR int* rtime) {
@@ -38,11 +39,13 @@ __kernel void combinedAggregatorOpenCLBlock(__global const int* restrict buffer,
                                             int initialize, int flush) {
   KERNEL_MEMORY(short, rpol, NUM_SCR * FRAME_PIXELS);
   KERNEL_MEMORY(int, rtime, NUM_SCR * FRAME_PIXELS);
+  KERNEL_MEMORY(int, lastTs, NUM_SCR);
   if (initialize == 1) {
     for (int i = 0; i < NUM_SCR * FRAME_PIXELS; i++) {
       rpol[i] = 0;
       rtime[i] = EMPTY_TIME;
     }
+    for (int i = 0; i < NUM_SCR; i++) lastTs[i] = 0;
   }
   int lpe = 0;
   for (int i = 0; i < size; i++) {
@@ -50,6 +53,8 @@ __kernel void combinedAggregatorOpenCLBlock(__global const int* restrict buffer,
     const int xy = buffer[i * PACKED_EVENT_STRIDE + 1];
     const int pc = buffer[i * PACKED_EVENT_STRIDE + 2];
     const int scr = UNPACK_CAM(pc);
+    followEpoch(scr, ts, lastTs[scr], rtime);
+    lastTs[scr] = ts;
     lpe = expireOlderThan(scr, ts - aggregationTime, out, lpe, rpol, rtime);
     const int p = scr * FRAME_PIXELS + UNPACK_Y(xy) * IMG_W + UNPACK_X(xy);
     rpol[p] += UNPACK_P(pc);

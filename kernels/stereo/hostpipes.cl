@@ -10,6 +10,7 @@
 
 PERSISTENT_ARRAY(int, rpol, NUM_SCR * FRAME_PIXELS);
 PERSISTENT_ARRAY(int, rtime, NUM_SCR * FRAME_PIXELS);
+PERSISTENT_ARRAY(int, lastTs, NUM_SCR);
 
 void expireOlderThan(int scr, int thr, HOST_PIPE_OUT(int4, ch_out), STATE_PTR int* rpol,
                      STATE_PTR int* rtime) {
@@ -33,10 +34,12 @@ __kernel void polarityAggregatorOpenCLPipe(HOST_PIPE_IN(int4, host_in),
                                            HOST_PIPE_OUT(int4, device_out), int aggregationTime) {
   KERNEL_MEMORY(int, rpol, NUM_SCR * FRAME_PIXELS);
   KERNEL_MEMORY(int, rtime, NUM_SCR * FRAME_PIXELS);
+  KERNEL_MEMORY(int, lastTs, NUM_SCR);
   for (int i = 0; i < NUM_SCR * FRAME_PIXELS; i++) {
     rpol[i] = 0;
     rtime[i] = EMPTY_TIME;
   }
+  for (int i = 0; i < NUM_SCR; i++) lastTs[i] = 0;
   int4 indata;
   int running = 1;
   while (running) {
@@ -50,6 +53,8 @@ __kernel void polarityAggregatorOpenCLPipe(HOST_PIPE_IN(int4, host_in),
         running = 0;
       } else {
         const int scr = UNPACK_CAM(indata.w);
+        followEpoch(scr, indata.x, lastTs[scr], rtime);
+        lastTs[scr] = indata.x;
         expireOlderThan(scr, indata.x - aggregationTime, PASS_HOST_PIPE(device_out), rpol, rtime);
         const int i = scr * FRAME_PIXELS + indata.z * IMG_W + indata.y;
         rpol[i] += UNPACK_P(indata.w);

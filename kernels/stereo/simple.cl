@@ -9,6 +9,7 @@
 
 PERSISTENT_ARRAY(int, rpol, NUM_SCR * FRAME_PIXELS);
 PERSISTENT_ARRAY(int, rtime, NUM_SCR * FRAME_PIXELS);
+PERSISTENT_ARRAY(int, lastTs, NUM_SCR);
 
 /* Every pixel of camera `scr` whose newest event is older than `thr` leaves the memory as an
  * aggregated event, in row-major order: the per-event full-frame deadline scan. The unrolled x
@@ -50,20 +51,26 @@ __kernel void polarityAggregatorOpenCLBlock(__global const int* restrict buffer,
                                             int scr, int initialize, int flush) {
   KERNEL_MEMORY(int, rpol, NUM_SCR * FRAME_PIXELS);
   KERNEL_MEMORY(int, rtime, NUM_SCR * FRAME_PIXELS);
+  KERNEL_MEMORY(int, lastTs, NUM_SCR);
   if (initialize == 1) {
     for (int i = 0; i < NUM_SCR * FRAME_PIXELS; i++) {
       rpol[i] = 0;
       rtime[i] = EMPTY_TIME;
     }
+    for (int i = 0; i < NUM_SCR; i++) lastTs[i] = 0;
   }
   int lpe = 0;
+  int previousTs = lastTs[scr];
   for (int i = 0; i < size; i++) {
     const int ts = buffer[i * EVENT_STRIDE + 0];
     const int x = buffer[i * EVENT_STRIDE + 1];
     const int y = buffer[i * EVENT_STRIDE + 2];
     const int pol = buffer[i * EVENT_STRIDE + 3];
+    followEpoch(scr, ts, previousTs, rtime);
+    previousTs = ts;
     lpe = onEvent(scr, ts, x, y, pol, ts - aggregationTime, out, lpe, rpol, rtime);
   }
+  lastTs[scr] = previousTs;
   /* End of stream: every occupied pixel is older than EMPTY_TIME. */
   if (flush == 1) lpe = expireOlderThan(scr, EMPTY_TIME, out, lpe, rpol, rtime);
   out[lpe * EVENT_STRIDE + 0] = END_MARK;

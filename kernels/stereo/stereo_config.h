@@ -44,6 +44,11 @@
 #define END_MARK (-1)
 /* The time of an EMPTY pixel (the seed's INT_MAX): never older than any threshold. */
 #define EMPTY_TIME 0x7FFFFFFF
+/* Device times run in epochs of DEVICE_EPOCH_US (2^30 - 1 us, 17.9 minutes): the host sends
+ * t mod DEVICE_EPOCH_US + DEVICE_EPOCH_US, so a camera's times stay in [E, 2E), below EMPTY_TIME,
+ * and go down only when the camera enters its next epoch (deadline_scan.h). A recording of any
+ * length fits; the seed kept plain times and refused one past 2^31 us. */
+#define DEVICE_EPOCH_US 0x3FFFFFFF
 
 /* The deadline scan's inner (x) loop unroll factor: the paper spends its area here. */
 #ifndef SCAN_UNROLL

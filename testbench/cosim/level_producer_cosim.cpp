@@ -14,6 +14,7 @@
 #include "Vlevel_producer_128x128.h"
 #include "Vlevel_producer_320x240.h"
 #include "cycle/cycle_sim.hpp"
+#include "designs/device_time.hpp"
 #include "native/native_module.hpp"
 
 namespace threefold::cosim {
@@ -59,8 +60,9 @@ struct Pins {
 // stops clocking while the RTL is empty and the channel has nothing for it.
 class Adapter {
  public:
-  Adapter(CycleSim& sim, Pins& pins, const void* channel, CosimResult& result)
-      : sim_(sim), pins_(pins), channel_(channel), result_(result) {
+  Adapter(CycleSim& sim, Pins& pins, const void* channel, DeviceTimeUnwrapper& times,
+          CosimResult& result)
+      : sim_(sim), pins_(pins), channel_(channel), times_(times), result_(result) {
     high_ps_ = sim.period_ps() / 2;
     low_ps_ = sim.period_ps() - high_ps_;
   }
@@ -92,11 +94,11 @@ class Adapter {
         end_seen_ = true;
       } else {
         PixelEvent e;
-        e.t_us = t;
         e.x = uint16_t(UNPACK_X(xy));
         e.y = uint16_t(UNPACK_Y(xy));
         e.value = level;
         e.camera = camera == CAMERA_LEFT ? Camera::left : Camera::right;
+        e.t_us = times_.full_time(e.camera, t);
         result_.level_events.push_back(e);
       }
     }
@@ -143,6 +145,7 @@ class Adapter {
   CycleSim& sim_;
   Pins& pins_;
   const void* channel_;
+  DeviceTimeUnwrapper& times_;
   CosimResult& result_;
   uint64_t high_ps_ = 0, low_ps_ = 0;
   std::optional<FifoEntry> pending_;
@@ -153,6 +156,8 @@ class Adapter {
 template <typename Rtl>
 CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
                      const char* rtl_name) {
+  check_device_time_window(events, options.config.params.deadline_us);
+  DeviceTimeUnwrapper device_times(events);
   CosimResult result;
   result.rtl_model = rtl_name;
   const auto start = std::chrono::steady_clock::now();
@@ -183,7 +188,7 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
   const size_t per_packet = options.config.packet_events;
   const size_t packets = std::max<size_t>(1, (events.size() + per_packet - 1) / per_packet);
   std::vector<int32_t> input;
-  Adapter adapter(sim, pins, ca2p, result);
+  Adapter adapter(sim, pins, ca2p, device_times, result);
   sim.run([&] {
     adapter.reset();
     for (size_t k = 0; k < packets; ++k) {
@@ -191,7 +196,7 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
           events.subspan(k * per_packet, std::min(per_packet, events.size() - k * per_packet));
       input.clear();
       for (const Event& e : packet)
-        input.insert(input.end(), {int32_t(e.t_us), PACK_XY(int32_t(e.x), int32_t(e.y)),
+        input.insert(input.end(), {device_time(e.t_us), PACK_XY(int32_t(e.x), int32_t(e.y)),
                                    PACK_PC(int32_t(e.polarity), int32_t(e.camera))});
       const int initialize = k == 0, flush = k + 1 == packets;
       sim.launch(
