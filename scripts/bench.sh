@@ -46,3 +46,21 @@ start=$(date +%s.%N)
 end=$(date +%s.%N)
 awk -v s="$start" -v e="$end" -v n="$(wc -l < "$large")" \
   'BEGIN { printf "check: %d lines in %.3f s (%s)\n", n, e - s, (e - s < 1) ? "target met" : "TARGET MISSED" }'
+echo
+echo "== huge streams in bounded memory: the software reference, streamed, on the bundled scene tiled"
+echo "   to 10 M and 100 M events, disparity events written (target: peak RSS ratio <= 1.2)"
+huge="$build_dir/bench/huge"
+peak_of() { sed -n 's/^  peak memory *\([0-9.]*\) MiB.*/\1/p' <<<"$1"; }
+declare -A peak
+for events in 10000000 100000000; do
+  "$build_dir/tests/bench/tile_recording" "$scene/left.dat" "$scene/right.dat" "$events" "$huge/$events" > /dev/null
+  out=$("$build_dir/threefold" run --design software "$huge/$events/left.dat" "$huge/$events/right.dat" -o "$huge/$events/disparities")
+  grep -q "DOES NOT BALANCE" <<<"$out" && { echo "$out"; echo "bench: the stage accounting does not balance"; exit 1; }
+  peak[$events]=$(peak_of "$out")
+  echo "  $events events wanted:"
+  grep -E "^  (input events|disparity events|wall time|simulator speed|peak memory)|^    " <<<"$out"
+  rm -rf "$huge/$events"
+done
+ratio=$(awk -v a="${peak[10000000]}" -v b="${peak[100000000]}" 'BEGIN { printf "%.3f", b / a }')
+echo "peak RSS ${peak[10000000]} MiB at 10 M events, ${peak[100000000]} MiB at 100 M: ratio ${ratio} (target <= 1.2)"
+awk -v r="$ratio" 'BEGIN { exit !(r <= 1.2) }' || { echo "bench: peak memory grows with the stream"; exit 1; }

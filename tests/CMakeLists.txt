@@ -36,7 +36,8 @@ threefold_gtest(io_tests AREA io LABEL unit
 
 threefold_gtest(stereo_tests AREA stereo LABEL unit
   SOURCES unit/stereo/contract_test.cpp unit/stereo/simulator_test.cpp
-  LIBS threefold_stereo threefold_sim)
+          unit/stereo/streamed_reference_test.cpp
+  LIBS threefold_stereo threefold_sim threefold_test_support)
 
 threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120
   SOURCES integration/reference_quality_test.cpp

@@ -94,7 +94,7 @@ void run_depths(DepthsArgs& args) {
   if (args.inputs.empty())
     throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
   auto recording = load_stereo_recording(args.inputs, args.read);
-  adopt_sensor_size(recording, args.spec.config.params);
+  adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   if (args.limit_events > 0 && recording.events.size() > args.limit_events)
     recording.events.resize(args.limit_events);
   args.spec.target = Target::model;

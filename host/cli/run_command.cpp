@@ -6,9 +6,13 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
+#include "io/stereo_source.hpp"
 #include "stereo/disparity_io.hpp"
+#include "stereo/stereo_recording.hpp"
+#include "stereo/streamed_reference.hpp"
 
 namespace threefold::cli {
 namespace {
@@ -23,6 +27,82 @@ struct RunArgs {
   TestbenchCommand testbench;
 };
 
+std::filesystem::path output_base(const std::filesystem::path& output) {
+  auto base = output;
+  base.replace_extension();
+  if (base.has_parent_path()) std::filesystem::create_directories(base.parent_path());
+  return base;
+}
+
+void print_design_line(const RunArgs& args, const std::string& target) {
+  const StereoParams& params = args.spec.config.params;
+  fmt::print("design {}{} ({}x{}, deadline {} us, B = {}, D = {})\n", args.spec.design,
+             target.empty() ? "" : " on " + target, params.width, params.height, params.deadline_us,
+             params.block_radius, params.disparities);
+}
+
+void print_stage_accounting(const StageAccounting& a) {
+  fmt::print("  stage accounting   in = out + merged + held{}\n",
+             a.balanced() ? "" : "   DOES NOT BALANCE (a bug in threefold: please report it)");
+  for (size_t c = 0; c < 2; ++c) {
+    const AggregationCounts& g = a.aggregation[c];
+    fmt::print(
+        "    aggregation {:<5}  {} = {} out ({} expired, {} flushed at the end) + {} merged into "
+        "an occupied pixel + {} held\n",
+        c == 0 ? "left" : "right", with_commas(g.in_events),
+        with_commas(g.expired_pixels + g.flushed_pixels), with_commas(g.expired_pixels),
+        with_commas(g.flushed_pixels), with_commas(g.merged_events), with_commas(g.held_pixels));
+  }
+  fmt::print("    levels             {} = {} out\n", with_commas(a.aggregated_events()),
+             with_commas(a.level_events));
+  fmt::print(
+      "    disparity          {} = {} out (one per left event) + {} right events (they update "
+      "the right frame)\n",
+      with_commas(a.disparity_in_events), with_commas(a.disparity_out_events),
+      with_commas(a.right_frame_updates));
+}
+
+// The software reference streams: chunks in, disparity events written as they come, so a stream
+// of any length runs in the memory of its frames.
+void run_software_streamed(RunArgs& args) {
+  StereoParams& params = args.spec.config.params;
+  adopt_sensor_size(stereo_sensor_size(args.inputs, args.read), params);
+  auto source = StereoSource::open(args.inputs, args.read);
+  std::optional<DisparityWriter> writer;
+  std::string base;
+  if (!args.output.empty()) {
+    base = output_base(args.output).string();
+    writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
+  }
+  ProgressLine progress("events");
+  const StreamedReferenceRun r = run_reference_streamed(
+      source, params,
+      [&](std::span<const DisparityEvent> events) {
+        if (writer) writer->write(events);
+      },
+      [&](uint64_t input_events) { progress.update(input_events); });
+  progress.clear();
+  if (writer) {
+    writer->close();
+    fmt::print("wrote {}.bin and {}.csv\n", base, base);
+  }
+  for (const EventReader* reader : source.readers()) report_bad_records(*reader);
+  print_design_line(args, "");
+  fmt::print(
+      "  ran as             software reference on the CPU, streamed in chunks of {} events\n",
+      with_commas(EventReader::default_chunk_events));
+  fmt::print("  input events       {} (left {}, right {})\n", with_commas(r.counts.input_events),
+             with_commas(r.counts.input_per_camera[0]), with_commas(r.counts.input_per_camera[1]));
+  fmt::print("  aggregated events  {}\n", with_commas(r.counts.aggregated_events));
+  fmt::print("  disparity events   {}\n", with_commas(r.counts.disparity_events));
+  print_stage_accounting(r.accounting);
+  fmt::print("  wall time          {:.3f} ms\n", r.wall_s * 1e3);
+  fmt::print("  simulator speed    {} (input events per wall second)\n",
+             format_rate(double(r.counts.input_events) / r.wall_s));
+  fmt::print("  peak memory        {:.1f} MiB (maximum resident set of this process)\n",
+             peak_resident_mib());
+}
+
 void run(RunArgs& args) {
   if (!args.testbench.testbench.empty()) {
     if (!args.inputs.empty())
@@ -33,32 +113,31 @@ void run(RunArgs& args) {
   }
   if (args.inputs.empty())
     throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
+  if (args.spec.design == "software") {
+    run_software_streamed(args);
+    return;
+  }
   const auto recording = load_stereo_recording(args.inputs, args.read);
-  adopt_sensor_size(recording, args.spec.config.params);
+  adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   args.spec.target = *parse_target(args.target);
   const StereoParams& params = args.spec.config.params;
   const RunOutcome outcome = run_design(args.spec, recording.events);
   const DesignRun& r = outcome.run;
 
   if (!args.output.empty()) {
-    auto base = args.output;
-    base.replace_extension();
-    if (base.has_parent_path()) std::filesystem::create_directories(base.parent_path());
+    const auto base = output_base(args.output);
     write_disparity_binary(base.string() + ".bin", r.disparities, params.width, params.height);
     write_disparity_csv(base.string() + ".csv", r.disparities);
     fmt::print("wrote {}.bin and {}.csv\n", base.string(), base.string());
   }
-  const bool seed = args.spec.design != "software";
-  fmt::print("design {}{} ({}x{}, deadline {} us, B = {}, D = {})\n", args.spec.design,
-             seed ? fmt::format(" on {}", args.target) : "", params.width, params.height,
-             params.deadline_us, params.block_radius, params.disparities);
+  print_design_line(args, args.target);
   fmt::print("  ran as             {}\n", outcome.execution_mode);
   fmt::print("  input events       {} (left {}, right {})\n", with_commas(r.counts.input_events),
              with_commas(r.counts.input_per_camera[0]), with_commas(r.counts.input_per_camera[1]));
   fmt::print("  {:<18} {}\n", r.device_stage == "levels" ? "level events" : "aggregated events",
              with_commas(r.counts.aggregated_events));
   fmt::print("  disparity events   {}\n", with_commas(r.counts.disparity_events));
-  if (seed) fmt::print("  kernel invocations {}\n", with_commas(r.kernel_invocations));
+  fmt::print("  kernel invocations {}\n", with_commas(r.kernel_invocations));
   for (const auto& [channel, fill] : outcome.channel_max_fill)
     fmt::print("  channel {:<10} max fill {}\n", channel, fill);
   fmt::print("  wall time          {:.3f} ms\n", r.wall_s * 1e3);
@@ -70,6 +149,8 @@ void run(RunArgs& args) {
                                double(outcome.timing->total_cycles) / r.wall_s / 1e6);
   fmt::print("  simulator speed    {} (input events per wall second){}\n",
              format_rate(double(r.counts.input_events) / r.wall_s), cycles_per_s);
+  fmt::print("  peak memory        {:.1f} MiB (maximum resident set of this process)\n",
+             peak_resident_mib());
   if (outcome.timing) {
     const model::TimingReport& timing = *outcome.timing;
     fmt::print("{}", model::format_timing_report(timing));

@@ -134,10 +134,10 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
       ->check(CLI::PositiveNumber);
 }
 
-void adopt_sensor_size(const StereoRecording& recording, StereoParams& params) {
-  params.width = recording.width;
-  params.height = recording.height;
-  if (recording.size_source == "coordinate range")
+void adopt_sensor_size(const SensorSize& size, StereoParams& params) {
+  params.width = size.width;
+  params.height = size.height;
+  if (size.source == "coordinate range")
     fmt::print(stderr,
                "note: sensor size {}x{} from the coordinate range (no geometry in the input; "
                "pass --sensor WxH)\n",

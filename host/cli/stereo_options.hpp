@@ -16,6 +16,6 @@ void add_kernel_options(CLI::App& command, RunSpec& spec);
 // repeatable ones take one NAME=VALUE per occurrence.
 void add_model_options(CLI::App& command, model::ModelOptions& model);
 // The sensor size of the recording into params; prints where it came from when not a header.
-void adopt_sensor_size(const StereoRecording& recording, StereoParams& params);
+void adopt_sensor_size(const SensorSize& size, StereoParams& params);
 
 }  // namespace threefold::cli

@@ -122,7 +122,7 @@ void run_verify(VerifyArgs& args) {
   if (args.inputs.empty())
     throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
   const auto recording = load_stereo_recording(args.inputs, args.read);
-  adopt_sensor_size(recording, args.spec.config.params);
+  adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   std::vector<std::string> designs;
   if (args.design == "all") {
     for (Design d : all_designs) designs.emplace_back(design_name(d));

@@ -28,17 +28,10 @@ bool parse(std::string_view field, T& value) {
   return ec == std::errc() && ptr == field.data() + field.size();
 }
 
-}  // namespace
-
-void write_disparity_binary(const std::filesystem::path& path,
-                            std::span<const DisparityEvent> events, int width, int height) {
-  auto out = create(path);
-  out << magic
-      << fmt::format(
-             "% Width {}\n% Height {}\n% record t:i64 x:u16 y:u16 d:u16 0:u16 sad:u32\n% end\n",
-             width, height);
-  std::vector<char> buffer(events.size() * record_bytes);
-  char* p = buffer.data();
+void append_binary_records(std::span<const DisparityEvent> events, std::vector<char>& buffer) {
+  const size_t first = buffer.size();
+  buffer.resize(first + events.size() * record_bytes);
+  char* p = buffer.data() + first;
   for (const DisparityEvent& e : events) {
     const uint16_t reserved = 0;
     std::memcpy(p, &e.t_us, 8);
@@ -49,20 +42,75 @@ void write_disparity_binary(const std::filesystem::path& path,
     std::memcpy(p + 16, &e.sad, 4);
     p += record_bytes;
   }
-  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+}
+
+void append_csv_records(std::span<const DisparityEvent> events, fmt::memory_buffer& text) {
+  for (const DisparityEvent& e : events)
+    fmt::format_to(std::back_inserter(text), "{},{},{},{},{}\n", e.t_us, e.x, e.y, e.disparity,
+                   e.sad);
+}
+
+void write_all(std::ofstream& out, const char* data, size_t size,
+               const std::filesystem::path& path) {
+  out.write(data, static_cast<std::streamsize>(size));
   if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+}
+
+}  // namespace
+
+DisparityWriter::DisparityWriter(std::filesystem::path binary_path, std::filesystem::path csv_path,
+                                 int width, int height)
+    : binary_path_(std::move(binary_path)), csv_path_(std::move(csv_path)) {
+  if (!binary_path_.empty()) {
+    binary_ = create(binary_path_);
+    const std::string header = fmt::format(
+        "{}% Width {}\n% Height {}\n% record t:i64 x:u16 y:u16 d:u16 0:u16 sad:u32\n% end\n", magic,
+        width, height);
+    write_all(binary_, header.data(), header.size(), binary_path_);
+  }
+  if (!csv_path_.empty()) {
+    csv_ = create(csv_path_);
+    const std::string_view header = "t_us,x,y,disparity,sad\n";
+    write_all(csv_, header.data(), header.size(), csv_path_);
+  }
+}
+
+void DisparityWriter::write(std::span<const DisparityEvent> events) {
+  if (binary_.is_open()) {
+    binary_buffer_.clear();
+    append_binary_records(events, binary_buffer_);
+    write_all(binary_, binary_buffer_.data(), binary_buffer_.size(), binary_path_);
+  }
+  if (csv_.is_open()) {
+    csv_buffer_.clear();
+    append_csv_records(events, csv_buffer_);
+    write_all(csv_, csv_buffer_.data(), csv_buffer_.size(), csv_path_);
+  }
+  events_ += events.size();
+}
+
+void DisparityWriter::close() {
+  const auto finish = [](std::ofstream& out, const std::filesystem::path& path) {
+    if (!out.is_open()) return;
+    out.close();
+    if (out.fail()) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+  };
+  finish(binary_, binary_path_);
+  finish(csv_, csv_path_);
+}
+
+void write_disparity_binary(const std::filesystem::path& path,
+                            std::span<const DisparityEvent> events, int width, int height) {
+  DisparityWriter writer(path, {}, width, height);
+  writer.write(events);
+  writer.close();
 }
 
 void write_disparity_csv(const std::filesystem::path& path,
                          std::span<const DisparityEvent> events) {
-  auto out = create(path);
-  fmt::memory_buffer text;
-  fmt::format_to(std::back_inserter(text), "t_us,x,y,disparity,sad\n");
-  for (const DisparityEvent& e : events)
-    fmt::format_to(std::back_inserter(text), "{},{},{},{},{}\n", e.t_us, e.x, e.y, e.disparity,
-                   e.sad);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+  DisparityWriter writer({}, path, 0, 0);
+  writer.write(events);
+  writer.close();
 }
 
 std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& path) {

@@ -38,6 +38,7 @@ void PolarityAggregator::emit_sorted(std::vector<int32_t>& pixels, std::vector<P
                              static_cast<uint16_t>(pixel / width_), acc_[pixel], camera_});
     acc_[pixel] = 0;
   }
+  counts_.held_pixels -= pixels.size();
   pixels.clear();
 }
 
@@ -47,16 +48,23 @@ void PolarityAggregator::push(const Event& e, std::vector<PixelEvent>& out) {
     expired_.push_back(head_);
     unlink(head_);
   }
-  if (!expired_.empty()) emit_sorted(expired_, out);
+  if (!expired_.empty()) {
+    counts_.expired_pixels += expired_.size();
+    emit_sorted(expired_, out);
+  }
 
+  ++counts_.in_events;
   const int32_t pixel = e.y * width_ + e.x;
   if (prev_[pixel] == empty_mark) {
     acc_[pixel] = 0;
+    ++counts_.held_pixels;
   } else if (tail_ != pixel) {
     unlink(pixel);
+    ++counts_.merged_events;
   } else {
     acc_[pixel] += e.polarity;  // already newest: stays at the tail
     last_us_[pixel] = e.t_us;
+    ++counts_.merged_events;
     return;
   }
   acc_[pixel] += e.polarity;
@@ -68,6 +76,7 @@ void PolarityAggregator::flush(std::vector<PixelEvent>& out) {
   for (int32_t pixel = head_; pixel != none; pixel = next_[pixel]) expired_.push_back(pixel);
   for (int32_t pixel : expired_) prev_[pixel] = next_[pixel] = empty_mark;
   head_ = tail_ = none;
+  counts_.flushed_pixels += expired_.size();
   emit_sorted(expired_, out);
 }
 

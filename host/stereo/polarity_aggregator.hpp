@@ -9,6 +9,20 @@
 
 namespace threefold {
 
+// Where one camera's input events went: each starts a pixel (which leaves as one aggregated
+// event, by expiry or the end-of-stream flush, or is still held) or merges into an occupied one.
+// in_events = expired_pixels + flushed_pixels + merged_events + held_pixels, always.
+struct AggregationCounts {
+  uint64_t in_events = 0;
+  uint64_t expired_pixels = 0;
+  uint64_t flushed_pixels = 0;
+  uint64_t merged_events = 0;
+  uint64_t held_pixels = 0;
+  bool balanced() const {
+    return in_events == expired_pixels + flushed_pixels + merged_events + held_pixels;
+  }
+};
+
 class PolarityAggregator {
  public:
   PolarityAggregator(int width, int height, int64_t deadline_us, Camera camera);
@@ -17,6 +31,7 @@ class PolarityAggregator {
   void push(const Event& e, std::vector<PixelEvent>& out);
   // Emits every occupied pixel in row-major order and empties the memory.
   void flush(std::vector<PixelEvent>& out);
+  const AggregationCounts& counts() const { return counts_; }
 
  private:
   void unlink(int32_t pixel);
@@ -31,6 +46,7 @@ class PolarityAggregator {
   std::vector<int32_t> prev_, next_;  // the recency list; -2 marks an EMPTY pixel
   int32_t head_ = -1, tail_ = -1;
   std::vector<int32_t> expired_;
+  AggregationCounts counts_;
 };
 
 }  // namespace threefold

@@ -13,7 +13,10 @@ void SoftwarePipeline::forward(std::vector<DisparityEvent>& out) {
   const size_t before = out.size();
   if (aggregated_log_)
     aggregated_log_->insert(aggregated_log_->end(), aggregated_.begin(), aggregated_.end());
-  for (const PixelEvent& a : aggregated_) host_.push(a, out);
+  for (const PixelEvent& a : aggregated_) {
+    host_.push(a, out);
+    right_level_events_ += a.camera == Camera::right;
+  }
   counts_.aggregated_events += aggregated_.size();
   counts_.disparity_events += out.size() - before;
   aggregated_.clear();
@@ -26,6 +29,16 @@ void SoftwarePipeline::push(std::span<const Event> events, std::vector<Disparity
     if (!aggregated_.empty()) forward(out);
   }
   counts_.input_events += events.size();
+}
+
+StageAccounting SoftwarePipeline::accounting() const {
+  StageAccounting a;
+  a.aggregation = {aggregators_[0].counts(), aggregators_[1].counts()};
+  a.level_events = counts_.aggregated_events;
+  a.disparity_in_events = counts_.aggregated_events;
+  a.disparity_out_events = counts_.disparity_events;
+  a.right_frame_updates = right_level_events_;
+  return a;
 }
 
 void SoftwarePipeline::finish(std::vector<DisparityEvent>& out) {

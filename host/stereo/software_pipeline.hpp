@@ -9,6 +9,7 @@
 #include "stereo/disparity_matcher.hpp"
 #include "stereo/level_producer.hpp"
 #include "stereo/polarity_aggregator.hpp"
+#include "stereo/stage_accounting.hpp"
 
 namespace threefold {
 
@@ -48,6 +49,7 @@ class SoftwarePipeline {
   // The end-of-stream flush (left camera first).
   void finish(std::vector<DisparityEvent>& out);
   const StageCounts& counts() const { return counts_; }
+  StageAccounting accounting() const;
   // When set, every aggregated event is also appended here (for comparisons with designs).
   void record_aggregated(std::vector<PixelEvent>* log) { aggregated_log_ = log; }
 
@@ -58,6 +60,7 @@ class SoftwarePipeline {
   HostStages host_;
   std::vector<PixelEvent> aggregated_;
   StageCounts counts_;
+  uint64_t right_level_events_ = 0;
   std::vector<PixelEvent>* aggregated_log_ = nullptr;
 };
 

@@ -67,7 +67,7 @@ int run(Args& args) {
   if (args.options.waves.has_parent_path())
     std::filesystem::create_directories(args.options.waves.parent_path());
   auto recording = load_stereo_recording(args.inputs, args.read);
-  cli::adopt_sensor_size(recording, args.options.config.params);
+  cli::adopt_sensor_size(recording.sensor_size(), args.options.config.params);
   // The co-simulation first: its RTL module must exist before SystemC's first sc_start.
   const CosimResult cosim = run_level_producer_cosim(recording.events, args.options);
 
@@ -142,7 +142,8 @@ int main(int argc, char** argv) {
       "(rtl/level_producer.sv, verilated into SystemC) fed by the cycle model of\n"
       "combinedAggregator through the ca2p channel; compares the level events with the golden\n"
       "build bit for bit and the RTL's cycles with the cycle model's prediction.\n"
-      "Exit status: 0 identical (and the RTL's cycles within --tolerance of the model's), 1 error,\n"
+      "Exit status: 0 identical (and the RTL's cycles within --tolerance of the model's), 1 "
+      "error,\n"
       "2 bad command line, 3 the outputs differ, 4 the cycles differ beyond --tolerance.\n"
       "Examples:\n"
       "  threefold-cosim build/scene/left.dat build/scene/right.dat\n"
