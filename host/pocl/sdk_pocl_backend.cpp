@@ -684,9 +684,9 @@ class SdkPoclBackend final : public KernelBackend {
                                           timeout_.count(), fmt::join(running, ", "));
         if (running.empty())
           message = fmt::format(
-              "timeout: after {} ms the launches have finished but the autorun kernels are not "
-              "all waiting to read",
-              timeout_.count());
+              "timeout: after {} ms the launches have finished but autorun {} still running "
+              "(not waiting to read a channel, as an idle autorun kernel does)",
+              timeout_.count(), fmt::join(busy_autoruns(), ", "));
         message += blocked_operations();
         stop(stop_grace);
         throw runtime::TimeoutError(message);
@@ -708,6 +708,28 @@ class SdkPoclBackend final : public KernelBackend {
           invocation.name);
     }
     return text;
+  }
+
+  // The autorun kernels with a work-group that is not waiting to read a ring now.
+  std::vector<std::string> busy_autoruns() const {
+    std::map<std::string, int> reading;  // kernel -> work-groups waiting to read
+    const PoclRings& rings = *run_->rings;
+    for (size_t i = 0; i < rings.size(); ++i) {
+      const PoclRingState state = rings.state(i);
+      if (state.blocked_reads == 0) continue;
+      if (const PoclChannelSite* site =
+              facts_.site(unsigned(state.read_line), ring_channels_[i], true))
+        reading[site->function] += state.blocked_reads;
+    }
+    std::vector<std::string> busy;
+    for (const Invocation& invocation : run_->invocations)
+      if (invocation.autorun && reading[invocation.kernel->name] < invocation.spinning)
+        busy.push_back("kernel " + invocation.kernel->name);
+    if (busy.empty())
+      busy.push_back("kernels are");  // they moved on between the two looks
+    else
+      busy.back() += busy.size() == 1 ? " is" : " are";
+    return busy;
   }
 
   // One line per ring operation waiting now.
