@@ -180,6 +180,27 @@ function(check_golden name status)
   set_tests_properties(cli/${name} PROPERTIES LABELS unit TIMEOUT 60)
 endfunction()
 set(sdk_kernels tests/kernels/sdk)
+
+# ---- stereo inputs set up wrong, and failed commands: an error, and no output left behind ----
+set(one_camera tests/data/cli/left_camera_only.txt)
+set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+file(MAKE_DIRECTORY ${cli_out})
+# cli_absent(NAME STATUS ABSENT ARGS...): `threefold ARGS...` exits STATUS and leaves no ABSENT.
+function(cli_absent name status absent)
+  add_test(NAME cli/${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR} -DABSENT=${absent}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                   -- $<TARGET_FILE:threefold> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS unit TIMEOUT 60)
+endfunction()
+check_golden(run_one_camera_only 1 run --design software ${one_camera})
+cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin
+  run --design software ${one_camera} -o ${cli_out}/one_camera)
+check_golden(run_same_file_twice 1 run --design channels --target golden ${one_camera} ${one_camera})
+check_golden(run_output_is_a_folder 2 run --design software ${one_camera} -o tests/)
+cli_absent(convert_failure_leaves_no_output 1 ${cli_out}/seconds.dat
+  convert --time-unit s --camera left ${one_camera} ${cli_out}/seconds.dat)
+check_golden(estimate_define_typo 0 estimate --design channels --brief -D SCAN_UNROL=160)
 check_golden(check_compute_units 0 check ${sdk_kernels}/compute_units.cl)
 check_golden(check_dialect 0 check ${sdk_kernels}/dialect.cl)
 check_golden(check_defines_after_the_file 0 check ${sdk_kernels}/compute_units.cl -D CONSUMERS=2)

@@ -10,6 +10,13 @@
 
 namespace threefold::cli {
 
+CreatedFiles::~CreatedFiles() {
+  for (const auto& path : paths_) {
+    std::error_code ignored;  // best effort: the command's own error is what gets reported
+    std::filesystem::remove(path, ignored);
+  }
+}
+
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& json) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   std::ofstream out(path);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 #include "io/event_reader.hpp"
 #include "io/read_options.hpp"
@@ -26,6 +27,22 @@ inline constexpr int deadlock_exit_status = 4;
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& json);
 // The GTKWave save file written beside a waveform: waves.vcd -> waves.gtkw.
 std::filesystem::path gtkw_path(const std::filesystem::path& waves);
+
+// The files a command has created: removed again unless commit() is reached, so a command that
+// fails half-way never leaves a file that looks complete. Add a file only once this command has
+// created it (never an input).
+class CreatedFiles {
+ public:
+  CreatedFiles() = default;
+  CreatedFiles(const CreatedFiles&) = delete;
+  CreatedFiles& operator=(const CreatedFiles&) = delete;
+  ~CreatedFiles();
+  void add(std::filesystem::path path) { paths_.push_back(std::move(path)); }
+  void commit() { paths_.clear(); }
+
+ private:
+  std::vector<std::filesystem::path> paths_;
+};
 
 // Prints the skipped-record report of a reader to stderr when anything was skipped.
 void report_bad_records(const EventReader& reader);

@@ -63,6 +63,8 @@ void run_convert(const ConvertArgs& args) {
   write.camera_column = text_out && stereo && !only;
   write.ground_truth_column = write.camera_column && in_header.has_ground_truth;
   auto writer = open_writer(args.output, *format, write);
+  CreatedFiles created;  // a failed conversion leaves no file behind
+  created.add(args.output);
 
   uint64_t written = 0;
   EventChunk chunk, selected;
@@ -91,6 +93,7 @@ void run_convert(const ConvertArgs& args) {
     report_bad_records(*mono);
   }
   writer->finish();
+  created.commit();
   fmt::print("{}: wrote {} events as {}\n", args.output.string(), with_commas(written),
              stream_format_name(*format));
 }

@@ -9,6 +9,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/design_defines.hpp"
 #include "cli/stereo_options.hpp"
 #include "cycle/depth_search.hpp"
 #include "file/testbench_file.hpp"
@@ -93,7 +94,10 @@ void run_depths(DepthsArgs& args) {
   }
   if (args.inputs.empty())
     throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
+  warn_unused_design_defines(args.spec.config.extra_defines);
+  check_distinct_cameras(args.inputs);
   auto recording = load_stereo_recording(args.inputs, args.read);
+  check_both_cameras(recording, args.inputs, args.read);
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   if (args.limit_events > 0 && recording.events.size() > args.limit_events)
     recording.events.resize(args.limit_events);

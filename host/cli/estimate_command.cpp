@@ -7,6 +7,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/design_defines.hpp"
 #include "cli/kernel_file_options.hpp"
 #include "cli/stereo_options.hpp"
 #include "estimator/design_estimate.hpp"
@@ -237,6 +238,7 @@ void run_kernel_file_estimate(const EstimateArgs& args) {
 
 void run_estimate(const EstimateArgs& args) {
   if (!args.kernel_file.empty()) return run_kernel_file_estimate(args);
+  warn_unused_design_defines(args.spec.config.extra_defines);
   std::vector<std::string> designs;
   if (args.design == "all")
     designs = design_names();

@@ -6,6 +6,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/design_defines.hpp"
 #include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
@@ -27,9 +28,14 @@ struct RunArgs {
   TestbenchCommand testbench;
 };
 
+// OUT, OUT.bin or OUT.csv -> OUT: another suffix is part of the name (res.v2 -> res.v2.bin).
 std::filesystem::path output_base(const std::filesystem::path& output) {
+  if (output.filename().empty() || std::filesystem::is_directory(output))
+    throw CLI::ValidationError(
+        "-o", fmt::format("{} is a folder; give the outputs' name, e.g. -o {}", output.string(),
+                          (output / "disparities").string()));
   auto base = output;
-  base.replace_extension();
+  if (base.extension() == ".bin" || base.extension() == ".csv") base.replace_extension();
   if (base.has_parent_path()) std::filesystem::create_directories(base.parent_path());
   return base;
 }
@@ -66,13 +72,17 @@ void print_stage_accounting(const StageAccounting& a) {
 // of any length runs in the memory of its frames.
 void run_software_streamed(RunArgs& args) {
   StereoParams& params = args.spec.config.params;
+  check_distinct_cameras(args.inputs);
   adopt_sensor_size(stereo_sensor_size(args.inputs, args.read), params);
   auto source = StereoSource::open(args.inputs, args.read);
   std::optional<DisparityWriter> writer;
+  CreatedFiles created;  // a run that fails half-way leaves no output behind
   std::string base;
   if (!args.output.empty()) {
     base = output_base(args.output).string();
     writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
+    created.add(base + ".bin");
+    created.add(base + ".csv");
   }
   ProgressLine progress("events");
   const StreamedReferenceRun r = run_reference_streamed(
@@ -82,8 +92,10 @@ void run_software_streamed(RunArgs& args) {
       },
       [&](uint64_t input_events) { progress.update(input_events); });
   progress.clear();
+  check_both_cameras(r.counts.input_per_camera, args.inputs, args.read);
   if (writer) {
     writer->close();
+    created.commit();
     fmt::print("wrote {}.bin and {}.csv\n", base, base);
   }
   for (const EventReader* reader : source.readers()) report_bad_records(*reader);
@@ -117,7 +129,10 @@ void run(RunArgs& args) {
     run_software_streamed(args);
     return;
   }
+  warn_unused_design_defines(args.spec.config.extra_defines);
+  check_distinct_cameras(args.inputs);
   const auto recording = load_stereo_recording(args.inputs, args.read);
+  check_both_cameras(recording, args.inputs, args.read);
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   args.spec.target = *parse_target(args.target);
   const StereoParams& params = args.spec.config.params;

@@ -134,6 +134,42 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
       ->check(CLI::PositiveNumber);
 }
 
+void check_distinct_cameras(const std::vector<std::filesystem::path>& inputs) {
+  std::error_code error;
+  if (inputs.size() == 2 && std::filesystem::equivalent(inputs[0], inputs[1], error))
+    throw std::runtime_error(fmt::format(
+        "LEFT and RIGHT are the same file ({}): a stereo pair needs the left camera's file and "
+        "the right camera's",
+        inputs[0].string()));
+}
+
+void check_both_cameras(const std::array<uint64_t, 2>& events_per_camera,
+                        const std::vector<std::filesystem::path>& inputs,
+                        const ReadOptions& options) {
+  for (size_t c = 0; c < 2; ++c) {
+    if (events_per_camera[c] > 0) continue;
+    const char* camera = c == 0 ? "left" : "right";
+    if (inputs.size() == 2)
+      throw std::runtime_error(fmt::format("{} ({} camera) has no events: disparity needs both",
+                                           inputs[c].string(), camera));
+    throw std::runtime_error(fmt::format(
+        "{} has no events of the {} camera ({}, --left-camera {}): disparity needs both; is the "
+        "camera column right?",
+        inputs.empty() ? std::string("the input") : inputs[0].string(), camera,
+        c == 0 ? fmt::format("camera id {}", options.left_camera_id)
+               : fmt::format("any camera id but {}", options.left_camera_id),
+        options.left_camera_id));
+  }
+}
+
+void check_both_cameras(const StereoRecording& recording,
+                        const std::vector<std::filesystem::path>& inputs,
+                        const ReadOptions& options) {
+  std::array<uint64_t, 2> per_camera{};
+  for (const Event& e : recording.events) ++per_camera[e.camera == Camera::left ? 0 : 1];
+  check_both_cameras(per_camera, inputs, options);
+}
+
 void adopt_sensor_size(const SensorSize& size, StereoParams& params) {
   params.width = size.width;
   params.height = size.height;

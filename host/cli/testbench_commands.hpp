@@ -11,9 +11,9 @@ namespace threefold::cli {
 
 struct TestbenchCommand {
   std::filesystem::path testbench;
-  std::vector<std::string> targets;  // run: one; verify: the first is the base
-  int timeout_s = 60;                // golden and ir: a run still going after this is a timeout
-  double clock_mhz = 0;              // model: 0 for the estimated fmax
+  std::vector<std::string> targets;     // run: one; verify: the first is the base
+  int timeout_s = 60;                   // golden and ir: a run still going after this is a timeout
+  double clock_mhz = 0;                 // model: 0 for the estimated fmax
   uint64_t max_cycles = 1'000'000'000;  // model: a run still going after this many cycles ends
   std::filesystem::path json;
 };

@@ -11,6 +11,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/design_defines.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "estimator/cost_model.hpp"
@@ -121,7 +122,10 @@ void run_verify(VerifyArgs& args) {
   }
   if (args.inputs.empty())
     throw CLI::ValidationError("inputs", "give LEFT RIGHT (or one stereo file), or --testbench TB");
+  warn_unused_design_defines(args.spec.config.extra_defines);
+  check_distinct_cameras(args.inputs);
   const auto recording = load_stereo_recording(args.inputs, args.read);
+  check_both_cameras(recording, args.inputs, args.read);
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   std::vector<std::string> designs;
   if (args.design == "all") {

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
+#include <llvm/Support/CrashRecoveryContext.h>
 #include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/raw_ostream.h>
 
@@ -534,7 +535,9 @@ Attempt compile_once(const SdkSource& source,
     attempt.program.c_models.push_back(
         std::filesystem::absolute(model).lexically_normal().string());
   llvm::raw_string_ostream out(attempt.diagnostics);
-  clang::CompilerInstance ci;
+  // On the heap, to be left undestroyed after a crash of clang's (below).
+  auto ci_owner = std::make_unique<clang::CompilerInstance>();
+  clang::CompilerInstance& ci = *ci_owner;
   llvm::IntrusiveRefCntPtr<clang::DiagnosticOptions> diag_options = new clang::DiagnosticOptions;
   diag_options->ShowColors = false;
   auto* consumer = new SdkDiagnostics(out, diag_options.get());
@@ -583,13 +586,32 @@ Attempt compile_once(const SdkSource& source,
         file, llvm::MemoryBuffer::getMemBufferCopy(text, file).release());
   ci.getFrontendOpts().DisableFree = false;
 
-  SdkAction action(attempt.context.get(), &attempt.program);
+  auto action_owner = std::make_unique<SdkAction>(attempt.context.get(), &attempt.program);
+  SdkAction& action = *action_owner;
   AttributeTable attributes;
   current_attributes = &attributes;
   struct Reset {
     ~Reset() { current_attributes = nullptr; }
   } reset;
-  const bool ok = ci.ExecuteAction(action);  // throws nothing: see HandleTranslationUnit
+  // clang 15 itself crashes on some malformed input (e.g. `#pragma unroll` then another pragma
+  // at the end of an unclosed function: tests/fuzz/regressions/frontend/). Its own driver runs
+  // cc1 under a CrashRecoveryContext; so do we, and report the crash instead of dying with it.
+  // After a crash clang's objects are in an unknown state: they are left undestroyed.
+  llvm::CrashRecoveryContext::Enable();
+  llvm::CrashRecoveryContext recovery;
+  bool ok = false;
+  if (!recovery.RunSafely([&] { ok = ci.ExecuteAction(action); })) {  // throws nothing
+    out.flush();
+    (void)attempt.context.release();  // leaked on purpose, with clang's objects
+    (void)ci_owner.release();
+    (void)action_owner.release();
+    throw FrontendError(fmt::format(
+        "{}: clang 15's parser crashed on this file (a bug of clang's, which aoc's own parser "
+        "may not share; look for an unfinished construct near the end of the file or before a "
+        "pragma){}{}",
+        source.file.string(), attempt.diagnostics.empty() ? "" : "; clang said before it:\n",
+        attempt.diagnostics));
+  }
   out.flush();
   attempt.failed = !ok || ci.getDiagnostics().hasErrorOccurred();
   if (!attempt.failed) attempt.module = action.takeModule();

@@ -1,5 +1,6 @@
 # Runs the command after `--` in DIR (default: here), expects exit status EXPECT and, when GOLDEN
-# is given, compares what it printed (stdout, then stderr) with that golden file.
+# is given, compares what it printed (stdout, then stderr) with that golden file; when ABSENT is
+# given, that file must not exist afterwards.
 # Update a golden with: THREEFOLD_UPDATE_GOLDEN=1 ctest -R <test>
 set(command "")
 set(after FALSE)
@@ -14,8 +15,15 @@ endforeach()
 if(NOT DIR)
   set(DIR ".")
 endif()
+if(ABSENT)
+  file(REMOVE "${ABSENT}")
+endif()
 execute_process(COMMAND ${command} WORKING_DIRECTORY "${DIR}" OUTPUT_VARIABLE out
                 ERROR_VARIABLE err RESULT_VARIABLE status)
+# ABSENT: a file the command must not leave behind (a failed command's partial output).
+if(ABSENT AND EXISTS "${ABSENT}")
+  message(FATAL_ERROR "${ABSENT} exists after the command: a failed command left its output")
+endif()
 list(POP_FRONT command program)
 get_filename_component(program "${program}" NAME)
 string(REPLACE ";" " " shown "${program} ${command}")

@@ -175,10 +175,15 @@ TEST(SdkFrontend, FuzzFindingsAreRefusedNotCrashes) {
   int inputs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     ++inputs;
+    // Inputs named clang_crash_* crash clang 15 itself: the front end reports that crash.
+    const bool crashes_clang = entry.path().filename().string().starts_with("clang_crash_");
     try {
       compile_sdk_source({entry.path(), {}, {}, {}});
+      ADD_FAILURE() << entry.path() << " was accepted";
     } catch (const FrontendError& e) {
-      EXPECT_NE(std::string(e.what()).find("error:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(crashes_clang ? "clang 15's parser crashed" : "error:"),
+                std::string::npos)
+          << e.what();
     }
   }
   EXPECT_GT(inputs, 0);
