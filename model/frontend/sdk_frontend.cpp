@@ -602,9 +602,11 @@ Attempt compile_once(const SdkSource& source,
   bool ok = false;
   if (!recovery.RunSafely([&] { ok = ci.ExecuteAction(action); })) {  // throws nothing
     out.flush();
-    (void)attempt.context.release();  // leaked on purpose, with clang's objects
-    (void)ci_owner.release();
-    (void)action_owner.release();
+    // Kept reachable to the end (a leak checker would report them otherwise), never destroyed.
+    static auto* after_clang_crash = new std::vector<const void*>;
+    after_clang_crash->insert(
+        after_clang_crash->end(),
+        {attempt.context.release(), ci_owner.release(), action_owner.release()});
     throw FrontendError(fmt::format(
         "{}: clang 15's parser crashed on this file (a bug of clang's, which aoc's own parser "
         "may not share; look for an unfinished construct near the end of the file or before a "
