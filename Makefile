@@ -4,10 +4,8 @@ FUZZ_DIR ?= build-fuzz
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
 FUZZ_SMOKE_SECONDS ?= 5
-# fuzz_testbench's finding (yaml-cpp's LoadAll never ending, tests/fuzz/regressions/testbench/) is
-# fixed; it stays out of the smoke run until a long run of it is clean (issue 16). `make fuzz`
-# runs it.
-FUZZ_SMOKE_SKIP ?= testbench
+# Targets to leave out of the smoke run (space-separated), e.g. one with an open finding.
+FUZZ_SMOKE_SKIP ?=
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
 .PHONY: all setup configure build demo test test-fast bench cosim fuzz fuzz-build format clean
