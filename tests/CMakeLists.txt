@@ -201,6 +201,7 @@ check_golden(run_output_is_a_folder 2 run --design software ${one_camera} -o tes
 cli_absent(convert_failure_leaves_no_output 1 ${cli_out}/seconds.dat
   convert --time-unit s --camera left ${one_camera} ${cli_out}/seconds.dat)
 check_golden(estimate_define_typo 0 estimate --design channels --brief -D SCAN_UNROL=160)
+check_golden(check_misspelt_pragmas 0 check tests/data/cli/misspelt_pragmas.cl)
 check_golden(check_compute_units 0 check ${sdk_kernels}/compute_units.cl)
 check_golden(check_dialect 0 check ${sdk_kernels}/dialect.cl)
 check_golden(check_defines_after_the_file 0 check ${sdk_kernels}/compute_units.cl -D CONSUMERS=2)

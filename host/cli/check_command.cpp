@@ -54,7 +54,11 @@ void run_check(const CheckOptions& options) {
   std::vector<model::CheckFinding> findings = graph.findings;
   for (const std::string& message : model::missing_c_models(program))
     findings.push_back({model::CheckFinding::Severity::error, message});
+  // clang's own warnings (printed as a compiler prints them, before this) count too.
   size_t errors = 0, warnings = 0;
+  for (size_t at = module.warnings.find(": warning: "); at != std::string::npos;
+       at = module.warnings.find(": warning: ", at + 1))
+    ++warnings;
   for (const model::CheckFinding& f : findings) {
     const bool is_error = f.severity == model::CheckFinding::Severity::error;
     (is_error ? errors : warnings)++;

@@ -29,6 +29,7 @@ struct RunArgs {
 };
 
 // OUT, OUT.bin or OUT.csv -> OUT: another suffix is part of the name (res.v2 -> res.v2.bin).
+// Called before the run, so a bad -o is an error before any work.
 std::filesystem::path output_base(const std::filesystem::path& output) {
   if (output.filename().empty() || std::filesystem::is_directory(output))
     throw CLI::ValidationError(
@@ -72,14 +73,13 @@ void print_stage_accounting(const StageAccounting& a) {
 // of any length runs in the memory of its frames.
 void run_software_streamed(RunArgs& args) {
   StereoParams& params = args.spec.config.params;
+  const std::string base = args.output.empty() ? "" : output_base(args.output).string();
   check_distinct_cameras(args.inputs);
   adopt_sensor_size(stereo_sensor_size(args.inputs, args.read), params);
   auto source = StereoSource::open(args.inputs, args.read);
   std::optional<DisparityWriter> writer;
   CreatedFiles created;  // a run that fails half-way leaves no output behind
-  std::string base;
-  if (!args.output.empty()) {
-    base = output_base(args.output).string();
+  if (!base.empty()) {
     writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
     created.add(base + ".bin");
     created.add(base + ".csv");
@@ -129,6 +129,7 @@ void run(RunArgs& args) {
     run_software_streamed(args);
     return;
   }
+  const std::filesystem::path base = args.output.empty() ? "" : output_base(args.output);
   warn_unused_design_defines(args.spec.config.extra_defines);
   check_distinct_cameras(args.inputs);
   const auto recording = load_stereo_recording(args.inputs, args.read);
@@ -139,8 +140,7 @@ void run(RunArgs& args) {
   const RunOutcome outcome = run_design(args.spec, recording.events);
   const DesignRun& r = outcome.run;
 
-  if (!args.output.empty()) {
-    const auto base = output_base(args.output);
+  if (!base.empty()) {
     write_disparity_binary(base.string() + ".bin", r.disparities, params.width, params.height);
     write_disparity_csv(base.string() + ".csv", r.disparities);
     fmt::print("wrote {}.bin and {}.csv\n", base.string(), base.string());

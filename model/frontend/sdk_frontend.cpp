@@ -544,26 +544,15 @@ Attempt compile_once(const SdkSource& source,
   ci.createDiagnostics(consumer, true);
   ci.setVerboseOutputStream(out);  // "N errors generated." goes with the diagnostics
 
-  std::vector<std::string> args = {"-triple",
-                                   "spir64-unknown-unknown",
-                                   "-x",
-                                   "cl",
-                                   "-cl-std=CL2.0",
-                                   "-finclude-default-header",
-                                   "-fdeclare-opencl-builtins",
-                                   "-resource-dir",
-                                   THREEFOLD_CLANG_RESOURCE_DIR,
-                                   "-O0",
-                                   "-disable-O0-optnone",
-                                   "-debug-info-kind=line-tables-only",
-                                   "-dwarf-version=4",
-                                   "-cl-kernel-arg-info",
-                                   "-cl-ext=+cl_intel_channels,+cl_altera_channels",
-                                   "-fgnuc-version=4.2.1",
-                                   "-ferror-limit",
-                                   "20",
-                                   "-include",
-                                   prelude_path};
+  std::vector<std::string> args = {
+      "-triple", "spir64-unknown-unknown", "-x", "cl", "-cl-std=CL2.0", "-finclude-default-header",
+      "-fdeclare-opencl-builtins", "-resource-dir", THREEFOLD_CLANG_RESOURCE_DIR, "-O0",
+      "-disable-O0-optnone", "-debug-info-kind=line-tables-only", "-dwarf-version=4",
+      "-cl-kernel-arg-info", "-cl-ext=+cl_intel_channels,+cl_altera_channels",
+      "-fgnuc-version=4.2.1", "-ferror-limit", "20",
+      // A misspelt pragma (`#pragma iii 2`) is otherwise dropped
+      // in silence: the SDK's own are handled above or by clang.
+      "-Wunknown-pragmas", "-include", prelude_path};
   for (const auto& [name, value] : source.defines)
     args.push_back(value.empty() ? "-D" + name : "-D" + name + "=" + value);
   for (const std::string& model : attempt.program.c_models) {
@@ -579,6 +568,8 @@ Attempt compile_once(const SdkSource& source,
     out.flush();
     throw FrontendError("threefold: bad front-end options:\n" + attempt.diagnostics);
   }
+  // The diagnostics engine was made before the options: their -W flags apply from here.
+  clang::ProcessWarningOptions(ci.getDiagnostics(), ci.getDiagnosticOpts());
   ci.getPreprocessorOpts().addRemappedFile(
       prelude_path, llvm::MemoryBuffer::getMemBufferCopy(sdk_prelude_text, prelude_path).release());
   for (const auto& [file, text] : replaced_files)
