@@ -17,6 +17,41 @@ if(THREEFOLD_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# make test-sanitize / make test-tsan: every target of the tree built with these sanitizers
+# ("address,undefined" or "thread"). The golden build's kernel libraries, compiled at run time,
+# get the same flags (host/golden/golden_library.cpp), so its channel runtime is checked too.
+set(THREEFOLD_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+set(THREEFOLD_SANITIZE_FLAGS "")
+if(THREEFOLD_SANITIZE)
+  if(THREEFOLD_FUZZ)
+    message(FATAL_ERROR "THREEFOLD_SANITIZE and THREEFOLD_FUZZ are separate builds")
+  endif()
+  set(THREEFOLD_SANITIZE_FLAGS -fsanitize=${THREEFOLD_SANITIZE} -fno-omit-frame-pointer)
+  if(THREEFOLD_SANITIZE MATCHES "undefined")
+    list(APPEND THREEFOLD_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(${THREEFOLD_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=${THREEFOLD_SANITIZE})
+endif()
+# Sanitized code runs several times slower: every test's timeout grows with it.
+set(THREEFOLD_TIMEOUT_SCALE 1)
+if(THREEFOLD_SANITIZE MATCHES "thread")
+  set(THREEFOLD_TIMEOUT_SCALE 10)
+elseif(THREEFOLD_SANITIZE)
+  set(THREEFOLD_TIMEOUT_SCALE 4)
+endif()
+# Called deferred at the end of each folder that adds tests (gtest_discover_tests scales its own).
+function(threefold_scale_test_timeouts)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property(${test} TIMEOUT timeout_s)
+    if(timeout_s)
+      math(EXPR timeout_s "${timeout_s} * ${THREEFOLD_TIMEOUT_SCALE}")
+      set_tests_properties(${test} PROPERTIES TIMEOUT ${timeout_s})
+    endif()
+  endforeach()
+endfunction()
+
 # Warnings for our own targets only; never edit global CMAKE_CXX_FLAGS.
 add_library(threefold_warnings INTERFACE)
 target_compile_options(threefold_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -1,6 +1,8 @@
 # The two commands of the README: `make demo` and `make test`. Both install what is missing first.
 BUILD_DIR ?= build
 FUZZ_DIR ?= build-fuzz
+SANITIZE_DIR ?= build-sanitize
+TSAN_DIR ?= build-tsan
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 30
 FUZZ_SMOKE_SECONDS ?= 5
@@ -8,7 +10,7 @@ FUZZ_SMOKE_SECONDS ?= 5
 FUZZ_SMOKE_SKIP ?=
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all setup configure build demo test test-fast bench cosim fuzz fuzz-build format clean
+.PHONY: all setup configure build demo test test-fast test-sanitize test-tsan bench cosim fuzz fuzz-build format clean
 
 all: build
 
@@ -33,6 +35,30 @@ test: build fuzz-build
 # Everything but the tests labelled slow.
 test-fast: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) -LE slow
+
+# The whole suite, every label, on a build of everything (the golden build's run-time kernel
+# libraries too) with AddressSanitizer and UndefinedBehaviorSanitizer. Suppressions, each with
+# its reason, are in tests/sanitizers/.
+SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:exitcode=86:detect_leaks=1:abort_on_error=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0:exitcode=86 \
+  UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1:exitcode=86 \
+  TSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/tsan.supp:halt_on_error=1:exitcode=86:second_deadlock_stack=1
+SANITIZE_CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1"
+
+test-sanitize: setup
+	@cmake -S . -B $(SANITIZE_DIR) -G Ninja $(SANITIZE_CMAKE_FLAGS) -DTHREEFOLD_SANITIZE=address,undefined \
+	  > $(SANITIZE_DIR).configure.log 2>&1 || (cat $(SANITIZE_DIR).configure.log; exit 1)
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
+
+# ThreadSanitizer over the concurrent parts: the thread runtime (golden and ir builds' channels),
+# the PoCL rings and their host threads, the cycle model's host threads (label "concurrent").
+test-tsan: setup
+	@cmake -S . -B $(TSAN_DIR) -G Ninja $(SANITIZE_CMAKE_FLAGS) -DTHREEFOLD_SANITIZE=thread \
+	  > $(TSAN_DIR).configure.log 2>&1 || (cat $(TSAN_DIR).configure.log; exit 1)
+	@cmake --build $(TSAN_DIR) -j $(JOBS)
+	@$(SANITIZER_ENV) ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) -L concurrent
 
 bench: build
 	@scripts/bench.sh $(BUILD_DIR)

@@ -82,6 +82,7 @@ add_custom_target(bundled_scene ALL DEPENDS ${THREEFOLD_SCENE_DIR}/left.dat)
 add_library(threefold_designs STATIC
   designs/design_config.cpp
   designs/device_time.cpp
+  designs/event_packets.cpp
   backends/kernel_arguments.cpp
   backends/unread_channels.cpp
   designs/seed_designs.cpp
@@ -91,6 +92,9 @@ add_library(threefold_designs STATIC
 target_include_directories(threefold_designs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${THREEFOLD_GENERATED_DIR})
 target_link_libraries(threefold_designs PUBLIC threefold_stereo threefold_support threefold_runtime
                       PRIVATE threefold_warnings)
+list(JOIN THREEFOLD_SANITIZE_FLAGS " " golden_sanitize_flags)
+set_source_files_properties(golden/golden_library.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "THREEFOLD_GOLDEN_SANITIZE_FLAGS=\"${golden_sanitize_flags}\"")
 
 # The PoCL backend: the same kernel files built by the OpenCL runtime.
 add_library(threefold_pocl STATIC pocl/opencl_device.cpp pocl/opencl_error.cpp pocl/pocl_backend.cpp)
@@ -102,6 +106,7 @@ add_library(threefold_runner STATIC
   designs/design_runner.cpp
   model_ir/ir_backend.cpp
   model_cycle/model_backend.cpp
+  model_cycle/latency_histogram.cpp
   model_cycle/timing_report.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle

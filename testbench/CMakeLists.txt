@@ -1,3 +1,4 @@
+cmake_language(DEFER CALL threefold_scale_test_timeouts)
 # Testbench files (DESIGN 7): YAML files that drive users' kernels without C++ (file/).
 find_package(yaml-cpp REQUIRED)
 add_library(threefold_testbench_file STATIC file/testbench_file.cpp file/section_reader.cpp
@@ -68,8 +69,10 @@ verilate(rtl_tests TRACE_FST PREFIX Vchannel_fifo_d1 SOURCES ${CMAKE_SOURCE_DIR}
          VERILATOR_ARGS -Wall -GWIDTH=32 -GDEPTH=1)
 verilate(rtl_tests TRACE_FST PREFIX Vlevel_producer_8x4 SOURCES ${CMAKE_SOURCE_DIR}/rtl/level_producer.sv
          VERILATOR_ARGS -Wall -GIMG_W=8 -GIMG_H=4)
-gtest_discover_tests(rtl_tests TEST_PREFIX "cosim/" DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     PROPERTIES LABELS cosim TIMEOUT 120)
+math(EXPR rtl_timeout_s "120 * ${THREEFOLD_TIMEOUT_SCALE}")
+math(EXPR rtl_discovery_timeout_s "30 * ${THREEFOLD_TIMEOUT_SCALE}")
+gtest_discover_tests(rtl_tests TEST_PREFIX "cosim/" DISCOVERY_TIMEOUT ${rtl_discovery_timeout_s}
+                     NO_PRETTY_VALUES PROPERTIES LABELS cosim TIMEOUT ${rtl_timeout_s})
 
 # Co-simulation runs (label cosim), each its own process: one SystemC elaboration per process.
 # threefold_cosim_test(NAME TIMEOUT T STATUS S ARGS ...): threefold-cosim exits with status S

@@ -1,3 +1,4 @@
+cmake_language(DEFER CALL threefold_scale_test_timeouts)
 include(GoogleTest)
 
 # One function per kind of test binary: a GoogleTest executable whose tests are discovered with
@@ -7,6 +8,8 @@ function(threefold_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()
+  math(EXPR timeout_s "${T_TIMEOUT} * ${THREEFOLD_TIMEOUT_SCALE}")
+  math(EXPR discovery_timeout_s "30 * ${THREEFOLD_TIMEOUT_SCALE}")
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} threefold_test_support GTest::gtest_main
                                         threefold_warnings)
@@ -16,9 +19,9 @@ function(threefold_gtest name)
   endif()
   gtest_discover_tests(${name}
     TEST_PREFIX "${T_AREA}/"
-    DISCOVERY_TIMEOUT 30
+    DISCOVERY_TIMEOUT ${discovery_timeout_s}
     NO_PRETTY_VALUES
-    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ${fixture_property})
+    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${timeout_s} ${fixture_property})
 endfunction()
 
 add_library(threefold_test_support STATIC support/test_files.cpp support/recordings.cpp)
@@ -38,6 +41,11 @@ threefold_gtest(stereo_tests AREA stereo LABEL unit
   SOURCES unit/stereo/contract_test.cpp unit/stereo/simulator_test.cpp
           unit/stereo/streamed_reference_test.cpp
   LIBS threefold_stereo threefold_sim threefold_test_support)
+
+# The seed designs' streamed input and the cycle model's latency histogram (bounded memory).
+threefold_gtest(designs_tests AREA designs LABEL unit
+  SOURCES unit/designs/event_packets_test.cpp unit/designs/latency_histogram_test.cpp
+  LIBS threefold_runner)
 
 threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120
   SOURCES integration/reference_quality_test.cpp
@@ -167,6 +175,26 @@ cli_option_test(board_set_before_inputs_model 0 model 300 ${cli_model}
                 --board-set pcie_latency_us=5 --board-set kernel_launch_us=10)
 cli_option_test(depth_before_inputs_model 0 model 300 ${cli_model} --depth ca2p=8)
 # ---- end: repeatable options take one value per occurrence ----------------------------------
+
+# `threefold run` streams a seed design's input and writes its disparity events as they come
+# (bounded memory, issue 16): the files are byte-identical to the software reference's for each
+# design that feeds disparity in the canonical order, on golden and the model.
+foreach(run combined:golden hostpipes:golden channels:golden combined:model hostpipes:model channels:model)
+  string(REPLACE ":" ";" run ${run})
+  list(GET run 0 design)
+  list(GET run 1 target)
+  set(label unit)
+  if(target STREQUAL model)
+    set(label model)
+  endif()
+  add_test(NAME cli/run_streamed_${design}_${target}
+           COMMAND ${CMAKE_COMMAND} -DTHREEFOLD=$<TARGET_FILE:threefold> -DDESIGN=${design}
+                   -DTARGET=${target} -DOUT=${cli_pair_dir}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_run_matches_reference.cmake
+                   -- ${cli_pair})
+  set_tests_properties(cli/run_streamed_${design}_${target} PROPERTIES LABELS ${label}
+                       TIMEOUT 300 FIXTURES_REQUIRED cli_pair)
+endforeach()
 
 # ---- threefold check on our own kernels in the SDK's syntax: exit status and golden output ----
 # check_golden(NAME STATUS ARGS...): `threefold ARGS...` run in the source folder exits STATUS and

@@ -10,6 +10,7 @@
 #include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
+#include "designs/design_runner.hpp"
 #include "io/stereo_source.hpp"
 #include "stereo/disparity_io.hpp"
 #include "stereo/stereo_recording.hpp"
@@ -67,6 +68,30 @@ void print_stage_accounting(const StageAccounting& a) {
       "the right frame)\n",
       with_commas(a.disparity_in_events), with_commas(a.disparity_out_events),
       with_commas(a.right_frame_updates));
+}
+
+// A design's run accounts for what the host sees: each camera's events in and what the device
+// returned of them (the rest merged into occupied pixels on the device, none held after the last
+// packet's flush), then the host's disparity stage.
+void print_device_accounting(const DesignRun& r) {
+  const auto& in = r.counts.input_per_camera;
+  const auto& out = r.device_events_per_camera;
+  const uint64_t left_out = out[0], right_out = out[1];
+  const bool balanced = out[0] <= in[0] && out[1] <= in[1] &&
+                        r.counts.disparity_events == left_out &&
+                        left_out + right_out == r.counts.aggregated_events;
+  fmt::print("  stage accounting   in = out + merged{}\n",
+             balanced ? "" : "   DOES NOT BALANCE (a bug in threefold: please report it)");
+  const char* what = r.device_stage == "levels" ? "levels" : "aggregated";
+  for (size_t c = 0; c < 2; ++c)
+    fmt::print("    device {:<5}       {} = {} out ({} events) + {} merged on the device\n",
+               c == 0 ? "left" : "right", with_commas(in[c]), with_commas(out[c]), what,
+               with_commas(in[c] >= out[c] ? in[c] - out[c] : 0));
+  fmt::print(
+      "    disparity          {} = {} out (one per left event) + {} right events (they update "
+      "the right frame)\n",
+      with_commas(left_out + right_out), with_commas(r.counts.disparity_events),
+      with_commas(right_out));
 }
 
 // The software reference streams: chunks in, disparity events written as they come, so a stream
@@ -129,22 +154,52 @@ void run(RunArgs& args) {
     run_software_streamed(args);
     return;
   }
-  const std::filesystem::path base = args.output.empty() ? "" : output_base(args.output);
+  const std::string base = args.output.empty() ? "" : output_base(args.output).string();
   warn_unused_design_defines(args.spec.config.extra_defines);
   check_distinct_cameras(args.inputs);
-  const auto recording = load_stereo_recording(args.inputs, args.read);
-  check_both_cameras(recording, args.inputs, args.read);
-  adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
+  StereoParams& params = args.spec.config.params;
+  adopt_sensor_size(stereo_sensor_size(args.inputs, args.read), params);
   args.spec.target = *parse_target(args.target);
-  const StereoParams& params = args.spec.config.params;
-  const RunOutcome outcome = run_design(args.spec, recording.events);
+  // A first pass over the stream checks that it fits the kernels' device time and that both
+  // cameras have events, so a stream that cannot run is refused before anything runs; the run
+  // then reads it again as it goes, and writes as it goes, in bounded memory.
+  DeviceTimeWindow window(params.deadline_us);
+  std::array<uint64_t, 2> events_per_camera{};
+  {
+    auto first_pass = StereoSource::open(args.inputs, args.read);
+    for (EventChunk chunk; first_pass.read(chunk);)
+      for (const Event& e : chunk.events) {
+        window.check(e);
+        ++events_per_camera[static_cast<size_t>(e.camera)];
+      }
+  }
+  check_both_cameras(events_per_camera, args.inputs, args.read);
+  auto source = StereoSource::open(args.inputs, args.read);
+  EventPackets packets(source, args.spec.config.packet_events);
+  std::optional<DisparityWriter> writer;
+  CreatedFiles created;  // a run that fails half-way (a deadlock) leaves no output behind
+  if (!base.empty()) {
+    writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
+    created.add(base + ".bin");
+    created.add(base + ".csv");
+  }
+  ProgressLine progress("events");
+  DesignOutputs outputs;
+  outputs.keep_device_events = false;
+  outputs.disparities = [&](std::span<const DisparityEvent> events) {
+    if (writer) writer->write(events);
+    progress.update(packets.input_events());
+  };
+  const RunOutcome outcome = run_design_streamed(args.spec, packets, window, outputs);
+  progress.clear();
   const DesignRun& r = outcome.run;
 
-  if (!base.empty()) {
-    write_disparity_binary(base.string() + ".bin", r.disparities, params.width, params.height);
-    write_disparity_csv(base.string() + ".csv", r.disparities);
-    fmt::print("wrote {}.bin and {}.csv\n", base.string(), base.string());
+  if (writer) {
+    writer->close();
+    created.commit();
+    fmt::print("wrote {}.bin and {}.csv\n", base, base);
   }
+  for (const EventReader* reader : source.readers()) report_bad_records(*reader);
   print_design_line(args, args.target);
   fmt::print("  ran as             {}\n", outcome.execution_mode);
   fmt::print("  input events       {} (left {}, right {})\n", with_commas(r.counts.input_events),
@@ -153,6 +208,7 @@ void run(RunArgs& args) {
              with_commas(r.counts.aggregated_events));
   fmt::print("  disparity events   {}\n", with_commas(r.counts.disparity_events));
   fmt::print("  kernel invocations {}\n", with_commas(r.kernel_invocations));
+  print_device_accounting(r);
   for (const auto& [channel, fill] : outcome.channel_max_fill)
     fmt::print("  channel {:<10} max fill {}\n", channel, fill);
   fmt::print("  wall time          {:.3f} ms\n", r.wall_s * 1e3);

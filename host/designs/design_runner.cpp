@@ -62,6 +62,14 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
     outcome.execution_mode = "software reference on the CPU";
     return outcome;
   }
+  EventPackets packets(events, spec.config.packet_events);
+  DeviceTimeWindow window(spec.config.params.deadline_us);
+  for (const Event& e : events) window.check(e);
+  return run_design_streamed(spec, packets, window, {});
+}
+
+RunOutcome run_design_streamed(const RunSpec& spec, EventPackets& packets,
+                               const DeviceTimeWindow& window, const DesignOutputs& outputs) {
   const auto design = parse_design(spec.design);
   if (!design) throw std::invalid_argument("unknown design '" + spec.design + "'");
   const PortableProgram program = portable_program(*design, spec.config);
@@ -84,11 +92,12 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
       backend = model::make_ir_backend(program);
       break;
   }
-  outcome.run = run_seed_design(*design, *backend, events, params, spec.config.packet_events);
+  RunOutcome outcome;
+  outcome.run = run_seed_design(*design, *backend, packets, window, spec.config.params, outputs);
   outcome.execution_mode = backend->execution_mode();
   outcome.channel_max_fill = outcome.run.backend.channel_max_fill;
   if (timed) {
-    outcome.timing = timed->report(events.size());
+    outcome.timing = timed->report(packets.input_events());
     if (!spec.model.waves.empty()) timed->write_waves(spec.model.waves);
   }
   return outcome;

@@ -38,4 +38,10 @@ PortableProgram portable_program(Design design, const KernelConfig& config);
 // std::invalid_argument for unknown designs.
 RunOutcome run_design(const RunSpec& spec, std::span<const Event> events);
 
+// A seed design over a stream read as it runs (EventPackets over a StereoSource), its outputs
+// where `outputs` sends them: bounded memory for a stream of any length. `window` is a first
+// pass's check of the same stream.
+RunOutcome run_design_streamed(const RunSpec& spec, EventPackets& packets,
+                               const DeviceTimeWindow& window, const DesignOutputs& outputs);
+
 }  // namespace threefold

@@ -17,30 +17,35 @@ int64_t max_event_gap_us(int64_t deadline_us) { return (half_epoch_us - deadline
 
 int32_t device_time(int64_t t_us) { return int32_t(t_us % epoch_us + epoch_us); }
 
-void check_device_time_window(std::span<const Event> events, int64_t deadline_us) {
-  const int64_t max_gap_us = max_event_gap_us(deadline_us);
-  if (deadline_us < 0 || max_gap_us < deadline_us)
+DeviceTimeWindow::DeviceTimeWindow(int64_t deadline_us)
+    : max_gap_us_(max_event_gap_us(deadline_us)) {
+  if (deadline_us < 0 || max_gap_us_ < deadline_us)
     throw std::runtime_error(fmt::format(
         "a deadline of {} us does not fit the kernels' epochs of device time (0 .. {} us)",
         deadline_us, half_epoch_us / 4));
-  std::array<int64_t, 2> last_us{-1, -1};
-  std::array<size_t, 2> last_index{};
-  for (size_t i = 0; i < events.size(); ++i) {
-    const Event& e = events[i];
-    if (e.t_us < 0)
-      throw std::runtime_error(fmt::format(
-          "event {}: timestamp {} us is negative: the kernels take times from 0", i, e.t_us));
-    const size_t c = e.camera == Camera::left ? 0 : 1;
-    if (last_us[c] >= 0 && e.t_us - last_us[c] > max_gap_us)
-      throw std::runtime_error(fmt::format(
-          "events {} and {} of the {} camera ({} us and {} us) are {} us apart: the kernels' "
-          "epochs of device time allow at most {} us of silence per camera (split the recording "
-          "there, or run the software design)",
-          last_index[c], i, camera_name(e.camera), last_us[c], e.t_us, e.t_us - last_us[c],
-          max_gap_us));
-    last_us[c] = e.t_us;
-    last_index[c] = i;
-  }
+}
+
+void DeviceTimeWindow::check(const Event& e) {
+  const uint64_t i = index_++;
+  if (e.t_us < 0)
+    throw std::runtime_error(fmt::format(
+        "event {}: timestamp {} us is negative: the kernels take times from 0", i, e.t_us));
+  const size_t c = e.camera == Camera::left ? 0 : 1;
+  if (last_us_[c] >= 0 && e.t_us - last_us_[c] > max_gap_us_)
+    throw std::runtime_error(fmt::format(
+        "events {} and {} of the {} camera ({} us and {} us) are {} us apart: the kernels' "
+        "epochs of device time allow at most {} us of silence per camera (split the recording "
+        "there, or run the software design)",
+        last_index_[c], i, camera_name(e.camera), last_us_[c], e.t_us, e.t_us - last_us_[c],
+        max_gap_us_));
+  if (first_us_[c] < 0) first_us_[c] = e.t_us;
+  last_us_[c] = e.t_us;
+  last_index_[c] = i;
+}
+
+void check_device_time_window(std::span<const Event> events, int64_t deadline_us) {
+  DeviceTimeWindow window(deadline_us);
+  for (const Event& e : events) window.check(e);
 }
 
 DeviceTimeUnwrapper::DeviceTimeUnwrapper(std::span<const Event> events) {

@@ -20,15 +20,32 @@ int64_t max_event_gap_us(int64_t deadline_us);
 
 int32_t device_time(int64_t t_us);
 
-// Throws std::runtime_error naming the event (index, camera, time) when a time is negative, when
-// the deadline is too long, or when one camera's consecutive events are further apart than
-// max_event_gap_us(deadline_us).
+// The check, event by event, for a stream read in chunks. check() throws std::runtime_error
+// naming the event (index, camera, time) when a time is negative or when one camera's
+// consecutive events are further apart than max_event_gap_us(deadline_us); the constructor
+// throws when the deadline is too long.
+class DeviceTimeWindow {
+ public:
+  explicit DeviceTimeWindow(int64_t deadline_us);
+  void check(const Event& e);
+  // Each camera's first time (-1 while it has none): where DeviceTimeUnwrapper starts.
+  const std::array<int64_t, 2>& first_us() const { return first_us_; }
+
+ private:
+  int64_t max_gap_us_;
+  std::array<int64_t, 2> first_us_{-1, -1}, last_us_{-1, -1};
+  std::array<uint64_t, 2> last_index_{};
+  uint64_t index_ = 0;
+};
+
+// The same over a whole stream in memory.
 void check_device_time_window(std::span<const Event> events, int64_t deadline_us);
 
 // Full times of the device's output events, camera by camera, in the order they come back.
 class DeviceTimeUnwrapper {
  public:
   explicit DeviceTimeUnwrapper(std::span<const Event> events);  // starts at each camera's first
+  explicit DeviceTimeUnwrapper(const std::array<int64_t, 2>& first_us) : previous_us_(first_us) {}
   int64_t full_time(Camera camera, int32_t device_t);
 
  private:

@@ -55,8 +55,8 @@ KernelArg pipe_arg(const char* name) {
 class SeedHost {
  public:
   SeedHost(const SeedDesign& design, KernelBackend& backend, const StereoParams& params,
-           DesignRun& run)
-      : design_(design), backend_(backend), run_(run), stages_(params) {}
+           DesignRun& run, const DesignOutputs& outputs)
+      : design_(design), backend_(backend), run_(run), outputs_(outputs), stages_(params) {}
 
   KernelBackend& backend() { return backend_; }
   void launch(KernelLaunch launch) {
@@ -86,6 +86,7 @@ class SeedHost {
     for (size_t i = 0; i < count; ++i) {
       const size_t before = run_.disparities.size();
       const PixelEvent& e = run_.device_events[first_event + i];
+      ++run_.device_events_per_camera[static_cast<size_t>(e.camera)];
       if (design_.device_stage == "levels")
         stages_.push_level(e, run_.disparities);
       else
@@ -99,14 +100,27 @@ class SeedHost {
       clock->device_events_received(count);
       clock->spend_cycles(uint64_t(std::llround(double(count) * cycles_per_event)), "host work");
     }
+    device_events_ += count;
+    if (!outputs_.keep_device_events) run_.device_events.clear();
+    if (outputs_.disparities) {
+      disparities_ += run_.disparities.size();
+      outputs_.disparities(run_.disparities);
+      run_.disparities.clear();
+    }
   }
+
+  // Every event the device returned, and every disparity event, kept or streamed.
+  uint64_t device_events() const { return device_events_; }
+  uint64_t disparity_events() const { return disparities_ + run_.disparities.size(); }
 
  private:
   const SeedDesign& design_;
   KernelBackend& backend_;
   DesignRun& run_;
+  const DesignOutputs& outputs_;
   HostStages stages_;
   uint64_t origin_cycle_ = 0;
+  uint64_t device_events_ = 0, disparities_ = 0;
 };
 
 namespace {
@@ -131,8 +145,8 @@ void invoke(SeedHost& host, std::vector<int32_t>& input, std::vector<int32_t>& o
 // first one initialising (it resets both cameras' memories).
 void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
   std::vector<int32_t> input, output;
-  for (size_t k = 0; k < in.packets(); ++k) {
-    const auto packet = in.packet(k);
+  do {
+    const auto packet = in.packets.packet();
     for (Camera camera : {Camera::left, Camera::right}) {
       input.clear();
       for (const Event& e : packet) {
@@ -142,8 +156,8 @@ void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) 
       }
       const size_t events = input.size() / EVENT_STRIDE;
       output.assign(output_ints(events, in.params), 0);
-      const bool first = k == 0 && camera == Camera::left;
-      const bool last = k + 1 == in.packets();
+      const bool first = in.packets.first() && camera == Camera::left;
+      const bool last = in.packets.last();
       invoke(host, input, output,
              {task("polarityAggregatorOpenCLBlock",
                    {buffer_arg(input, "buffer"), int_arg(int32_t(events)),
@@ -151,7 +165,7 @@ void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) 
                     int_arg(first), int_arg(last)})},
              events, true, camera, in.device_times, run);
     }
-  }
+  } while (in.packets.next());
 }
 
 void pack3(const Event& e, std::vector<int32_t>& into) {
@@ -161,42 +175,46 @@ void pack3(const Event& e, std::vector<int32_t>& into) {
 }
 
 // Per packet, both cameras' events merged, 3 ints each, into one invocation's buffers; the
-// launches come from `launches_of(k, events, input, output)`.
+// launches come from `launches_of(first, last, events, input, output)`.
 template <typename LaunchesOf>
 void merged_packets(SeedHost& host, const SeedProgramInput& in, DesignRun& run,
                     const LaunchesOf& launches_of) {
   std::vector<int32_t> input, output;
-  for (size_t k = 0; k < in.packets(); ++k) {
-    const auto packet = in.packet(k);
+  do {
+    const auto packet = in.packets.packet();
     input.clear();
     for (const Event& e : packet) pack3(e, input);
     output.assign(output_ints(packet.size(), in.params), 0);
-    invoke(host, input, output, launches_of(k, int32_t(packet.size()), input, output),
-           packet.size(), false, Camera::left, in.device_times, run);
-  }
+    invoke(
+        host, input, output,
+        launches_of(in.packets.first(), in.packets.last(), int32_t(packet.size()), input, output),
+        packet.size(), false, Camera::left, in.device_times, run);
+  } while (in.packets.next());
 }
 
 // One invocation per packet.
 void combined_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
-  merged_packets(host, in, run, [&](size_t k, int32_t events, auto& input, auto& output) {
-    return std::vector{
-        task("combinedAggregatorOpenCLBlock",
-             {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
-              buffer_arg(output, "out"), int_arg(k == 0), int_arg(k + 1 == in.packets())})};
-  });
+  merged_packets(
+      host, in, run, [&](bool first, bool last, int32_t events, auto& input, auto& output) {
+        return std::vector{
+            task("combinedAggregatorOpenCLBlock",
+                 {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+                  buffer_arg(output, "out"), int_arg(first), int_arg(last)})};
+      });
 }
 
 // The aggregator and the level producer as two kernels on two queues joined by the channel
 // ca2p: the device returns levels.
 void channels_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
-  merged_packets(host, in, run, [&](size_t k, int32_t events, auto& input, auto& output) {
-    const int32_t initialize = k == 0, flush = k + 1 == in.packets();
-    return std::vector{
-        task("combinedAggregator",
-             {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
-              int_arg(initialize), int_arg(flush)}),
-        task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)};
-  });
+  merged_packets(
+      host, in, run, [&](bool first, bool last, int32_t events, auto& input, auto& output) {
+        const int32_t initialize = first, flush = last;
+        return std::vector{
+            task("combinedAggregator",
+                 {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+                  int_arg(initialize), int_arg(flush)}),
+            task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)};
+      });
 }
 
 std::vector<std::byte> int4_bytes(int32_t a, int32_t b, int32_t c, int32_t d) {
@@ -216,12 +234,14 @@ void hostpipes_program(SeedHost& host, const SeedProgramInput& in, DesignRun& ru
   host.launch(task("polarityAggregatorOpenCLPipe",
                    {pipe_arg("host_in"), pipe_arg("device_out"), int_arg(in.deadline_us())}));
   backend.spawn_host([&] {
-    for (const Event& e : in.events) {
-      backend.write_stream_value("host_in",
-                                 int4_bytes(device_time(e.t_us), int32_t(e.x), int32_t(e.y),
-                                            PACK_PC(int32_t(e.polarity), int32_t(e.camera))));
-      host.input_arrived(1);
-    }
+    do {
+      for (const Event& e : in.packets.packet()) {
+        backend.write_stream_value("host_in",
+                                   int4_bytes(device_time(e.t_us), int32_t(e.x), int32_t(e.y),
+                                              PACK_PC(int32_t(e.polarity), int32_t(e.camera))));
+        host.input_arrived(1);
+      }
+    } while (in.packets.next());
     backend.write_stream_value("host_in", int4_bytes(END_MARK, END_MARK, END_MARK, END_MARK));
   });
   for (;;) {
@@ -268,40 +288,31 @@ const SeedDesign seed_design_table[] = {
 
 }  // namespace
 
-size_t SeedProgramInput::packets() const {
-  return std::max<size_t>(1, (events.size() + packet_events - 1) / packet_events);
-}
-
-std::span<const Event> SeedProgramInput::packet(size_t k) const {
-  const size_t begin = k * packet_events;
-  return events.subspan(begin, std::min(packet_events, events.size() - begin));
-}
-
 const SeedDesign& seed_design(Design design) {
   for (const SeedDesign& d : seed_design_table)
     if (d.design == design) return d;
   throw std::logic_error(fmt::format("design {} has no definition", design_name(design)));
 }
 
-DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const Event> events,
-                          const StereoParams& params, size_t packet_events) {
-  check_device_time_window(events, params.deadline_us);
+DesignRun run_seed_design(Design design, KernelBackend& backend, EventPackets& packets,
+                          const DeviceTimeWindow& window, const StereoParams& params,
+                          const DesignOutputs& outputs) {
   const SeedDesign& definition = seed_design(design);
   DesignRun run;
   run.design = design;
   run.device_stage = std::string(definition.device_stage);
   run.canonical_order = definition.canonical_order;
   const auto start = std::chrono::steady_clock::now();
-  SeedHost host(definition, backend, params, run);
-  DeviceTimeUnwrapper device_times(events);
-  const SeedProgramInput input{events, params, packet_events, device_times};
+  SeedHost host(definition, backend, params, run, outputs);
+  DeviceTimeUnwrapper device_times(window.first_us());
+  const SeedProgramInput input{packets, params, device_times};
   backend.run_host([&] { definition.host_program(host, input, run); });
   run.backend = backend.wait();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.counts.input_events = events.size();
-  for (const Event& e : events) ++run.counts.input_per_camera[size_t(e.camera)];
-  run.counts.aggregated_events = run.device_events.size();
-  run.counts.disparity_events = run.disparities.size();
+  run.counts.input_events = packets.input_events();
+  run.counts.input_per_camera = packets.input_per_camera();
+  run.counts.aggregated_events = host.device_events();
+  run.counts.disparity_events = host.disparity_events();
   return run;
 }
 

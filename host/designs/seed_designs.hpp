@@ -4,6 +4,8 @@
 // invocations, streaming), then level production and disparity with the software reference's
 // own code. The host programs drive every build through the launch seam (KernelBackend); every
 // list of designs (CLI choices, test parameters, CMake) comes from kernels/stereo/DESIGNS.
+#include <array>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -11,30 +13,37 @@
 
 #include "backends/kernel_backend.hpp"
 #include "designs/design_config.hpp"
+#include "designs/device_time.hpp"
+#include "designs/event_packets.hpp"
 #include "stereo/software_pipeline.hpp"
 
 namespace threefold {
 
 struct DesignRun {
   Design design;
-  std::string device_stage;               // "aggregated" or "levels": what the device returned
-  std::vector<PixelEvent> device_events;  // in the order the host received them
-  std::vector<DisparityEvent> disparities;
+  std::string device_stage;                 // "aggregated" or "levels": what the device returned
+  std::vector<PixelEvent> device_events;    // in the order the host received them (if kept)
+  std::vector<DisparityEvent> disparities;  // (if not streamed to DesignOutputs::disparities)
   StageCounts counts;
+  std::array<uint64_t, 2> device_events_per_camera{};  // what the device returned, left, right
   uint64_t kernel_invocations = 0;
   double wall_s = 0;
   bool canonical_order = false;  // the host feeds the disparity stage in the canonical order
   BackendResult backend;         // what the build reported at the end (channel fills, warnings)
 };
 
-// What a host program is given: the stream in the canonical merged order, cut into packets.
+// Where a run's events go. By default both kinds are kept in DesignRun; a stream of any length
+// runs in bounded memory with a disparity sink and without the device's events.
+struct DesignOutputs {
+  std::function<void(std::span<const DisparityEvent>)> disparities;  // events as they come
+  bool keep_device_events = true;
+};
+
+// What a host program is given: the stream in the canonical merged order, packet by packet.
 struct SeedProgramInput {
-  std::span<const Event> events;
+  EventPackets& packets;
   const StereoParams& params;
-  size_t packet_events;
   DeviceTimeUnwrapper& device_times;  // full times of what the device returns
-  size_t packets() const;             // at least one, even for an empty stream
-  std::span<const Event> packet(size_t k) const;
   int32_t deadline_us() const { return int32_t(params.deadline_us); }
 };
 
@@ -50,9 +59,11 @@ struct SeedDesign {
 };
 const SeedDesign& seed_design(Design design);
 
-// Throws std::runtime_error when the stream does not fit the kernels' epochs of device time
-// (check_device_time_window).
-DesignRun run_seed_design(Design design, KernelBackend& backend, std::span<const Event> events,
-                          const StereoParams& params, size_t packet_events = default_packet_events);
+// A seed design's host program over `packets`. `window` is the check of the same stream
+// (DeviceTimeWindow) made before: a stream that does not fit the kernels' epochs of device time
+// was refused then, before anything ran.
+DesignRun run_seed_design(Design design, KernelBackend& backend, EventPackets& packets,
+                          const DeviceTimeWindow& window, const StereoParams& params,
+                          const DesignOutputs& outputs = {});
 
 }  // namespace threefold

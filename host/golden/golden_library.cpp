@@ -14,8 +14,10 @@ namespace threefold {
 namespace {
 
 constexpr const char* compiler = "g++";
-// One string, as the cache key hashes it; split at spaces into arguments.
-constexpr const char* compile_flags = "-std=c++20 -O3 -shared -fPIC -Wl,-Bsymbolic -w";
+// One string, as the cache key hashes it; split at spaces into arguments. A sanitizer build of
+// threefold builds the kernel libraries with its sanitizers, so they check the kernels too.
+constexpr const char* compile_flags =
+    "-std=c++20 -O3 -shared -fPIC -Wl,-Bsymbolic -w " THREEFOLD_GOLDEN_SANITIZE_FLAGS;
 
 std::vector<std::string> split_words(const std::string& text) {
   std::vector<std::string> words;

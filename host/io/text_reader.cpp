@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -86,6 +87,7 @@ class TextReader final : public EventReader {
     line_number_ = percent.lines.size();
     max_x_ = header_.width ? *header_.width : std::numeric_limits<int64_t>::max();
     max_y_ = header_.height ? *header_.height : std::numeric_limits<int64_t>::max();
+    if (csv_) column_ = {3, 0, 1, 2};  // x,y,p,t unless a header line names them otherwise
     columns_ = sniff_columns_and_polarity();
     header_.has_camera_column = !csv_ && columns_ >= 5;
     header_.has_ground_truth = !csv_ && columns_ >= 6;
@@ -106,18 +108,21 @@ class TextReader final : public EventReader {
     auto bytes = source_.peek(polarity_sniff_bytes);
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     size_t columns = 0;
-    bool saw_minus_one = false;
+    bool saw_minus_one = false, first_line = true;
     Fields fields;
-    while (!text.empty()) {
+    for (uint64_t line_number = line_number_ + 1; !text.empty(); ++line_number) {
       const size_t end = std::min(text.find('\n'), text.size());
       const bool cut_by_window = end == text.size() && bytes.size() >= polarity_sniff_bytes;
       std::string_view line = text.substr(0, end);
       text.remove_prefix(std::min(end + 1, text.size()));
       if (skippable(line) || cut_by_window) continue;
       const size_t count = split(line, csv_, fields);
+      if (first_line && count > 0 && !looks_numeric(fields[0]))
+        adopt_column_names(fields, count, line_number);
+      first_line = false;
       if (count < 4 || !looks_numeric(fields[0])) continue;
       if (columns == 0) columns = count;
-      const std::string_view p = fields[csv_ ? 2 : 3];
+      const std::string_view p = fields[column_[3]];
       saw_minus_one |= p == "-1";
     }
     if (options_.polarity == PolarityEncoding::automatic) {
@@ -128,6 +133,50 @@ class TextReader final : public EventReader {
       minus_plus_ = options_.polarity == PolarityEncoding::minus_plus;
     }
     return columns;
+  }
+
+  // A first line of column names says where t, x, y and p are: a CSV file may order them as it
+  // likes; a text file's camera and ground-truth columns stay fifth and sixth. Names we do not
+  // know are an error rather than a guess.
+  void adopt_column_names(const Fields& fields, size_t count, uint64_t line_number) {
+    auto meaning_of = [](std::string name) -> int {
+      std::transform(name.begin(), name.end(), name.begin(),
+                     [](unsigned char c) { return char(std::tolower(c)); });
+      for (std::string_view t : {"t", "ts", "time", "timestamp", "t_us", "time_us", "timestamp_us"})
+        if (name == t) return 0;
+      if (name == "x") return 1;
+      if (name == "y") return 2;
+      for (std::string_view p : {"p", "pol", "polarity"})
+        if (name == p) return 3;
+      for (std::string_view c : {"c", "cam", "camera", "camera_id"})
+        if (name == c) return 4;
+      for (std::string_view g : {"gt", "d", "disparity", "ground_truth"})
+        if (name == g) return 5;
+      return -1;
+    };
+    std::string names;
+    for (size_t i = 0; i < count; ++i) {
+      if (i > 0) names.push_back(csv_ ? ',' : ' ');
+      names.append(fields[i]);
+    }
+    const std::string expected =
+        csv_ ? "x, y, p and t in any order (t also as ts, time or timestamp; p as pol or polarity)"
+             : "t, x, y and p in any order, then camera and ground truth";
+    std::array<int, 4> column{-1, -1, -1, -1};
+    bool ok = count >= 4 && count <= (csv_ ? 4 : max_columns);
+    for (size_t i = 0; ok && i < count; ++i) {
+      const int m = meaning_of(std::string(fields[i]));
+      if (i < 4 && m >= 0 && m < 4 && column[size_t(m)] < 0)
+        column[size_t(m)] = int(i);
+      else if (i >= 4 && m == int(i))
+        continue;
+      else
+        ok = false;
+    }
+    if (!ok)
+      throw StreamError(path(), FileLocation::line(line_number), BadRecordKind::bad_value,
+                        fmt::format("column names '{}': expected {}", names, expected));
+    for (size_t m = 0; m < 4; ++m) column_[m] = size_t(column[m]);
   }
 
   static bool skippable(std::string_view line) {
@@ -181,10 +230,10 @@ class TextReader final : public EventReader {
                  fmt::format("{} columns, expected {}", count, wanted));
       return;
     }
-    const std::string_view t_field = csv_ ? f[3] : f[0];
-    const std::string_view x_field = csv_ ? f[0] : f[1];
-    const std::string_view y_field = csv_ ? f[1] : f[2];
-    const std::string_view p_field = csv_ ? f[2] : f[3];
+    const std::string_view t_field = f[column_[0]];
+    const std::string_view x_field = f[column_[1]];
+    const std::string_view y_field = f[column_[2]];
+    const std::string_view p_field = f[column_[3]];
 
     int64_t t = 0;
     if (!parse_time(t_field, t)) {
@@ -284,6 +333,7 @@ class TextReader final : public EventReader {
   }
 
   bool csv_;
+  std::array<size_t, 4> column_{0, 1, 2, 3};  // the fields of t, x, y, p
   size_t columns_ = 0;
   bool minus_plus_ = false;
   bool seen_data_line_ = false;

@@ -11,6 +11,7 @@
 #include "backends/kernel_arguments.hpp"
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
+#include "model_cycle/latency_histogram.hpp"
 #include "native/native_module.hpp"
 #include "stereo/stereo_config.h"
 #include "support/run_process.hpp"
@@ -111,7 +112,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
     sim_.wave_counter("host.input_events", input_seen_ += events);
   }
   void output_produced(uint64_t origin_cycle, uint64_t at_cycle) override {
-    latencies_.push_back(at_cycle - origin_cycle);
+    latencies_.add(at_cycle - origin_cycle);
     ++timeline_[bin_of(at_cycle)].second;
     sim_.wave_counter("host.disparity_events", ++disparities_);
   }
@@ -136,13 +137,10 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
     r.kernels = sim_.kernel_stats();
     r.channels = sim_.channel_stats();
     r.host_cycles = host_cycles_;
-    if (!latencies_.empty()) {
-      std::vector<uint64_t> sorted = latencies_;
-      std::sort(sorted.begin(), sorted.end());
-      auto at = [&](double q) { return sorted[size_t(q * double(sorted.size() - 1))]; };
-      r.latency_p50_cycles = at(0.50);
-      r.latency_p99_cycles = at(0.99);
-      r.latency_max_cycles = sorted.back();
+    if (latencies_.count() > 0) {
+      r.latency_p50_cycles = latencies_.quantile_cycles(0.50);
+      r.latency_p99_cycles = latencies_.quantile_cycles(0.99);
+      r.latency_max_cycles = latencies_.max_cycles();
     }
     r.timeline_bin_us = options_.timeline_bin_us;
     const uint64_t bins = timeline_.empty() ? 0 : timeline_.rbegin()->first + 1;
@@ -235,7 +233,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
   std::set<int> queues_running_;  // the queues with a launch since the last finish()
   uint64_t busy_since_cycle_ = 0, last_input_cycle_ = 0;
   uint64_t kernel_active_cycles_ = 0, device_events_ = 0, disparities_ = 0, input_seen_ = 0;
-  std::vector<uint64_t> latencies_;
+  LatencyHistogram latencies_;
   std::map<uint64_t, std::pair<uint64_t, uint64_t>> timeline_;
   std::vector<std::string> warnings_;
 };

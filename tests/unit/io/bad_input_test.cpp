@@ -207,6 +207,35 @@ TEST(BadInput, CsvLineWithWrongColumnCountNamesTheLine) {
       << error_of(path);
 }
 
+// A header of column names is read, not skipped: a CSV file in t,x,y,p order is not silently
+// read as x,y,p,t, and names threefold does not know are an error naming them.
+TEST(BadInput, CsvHeaderNamesTheColumnOrder) {
+  const auto named = test::write_file("named.csv", "timestamp,x,y,polarity\n10,1,2,1\n20,3,4,0\n");
+  const auto plain = test::write_file("plain.csv", "1,2,1,10\n3,4,0,20\n");
+  const std::vector<Event> want = test::read_all(plain);
+  ASSERT_EQ(want.size(), 2u);
+  EXPECT_EQ(test::read_all(named), want);
+  const auto text = test::write_file("named.txt", "x y t p camera\n1 2 10 1 0\n3 4 20 0 1\n");
+  const std::vector<Event> got = test::read_all(text);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[1].x, 3);
+  EXPECT_EQ(got[1].t_us, 20);
+  EXPECT_EQ(got[1].camera, Camera::right);
+}
+
+TEST(BadInput, UnknownColumnNamesAreAnError) {
+  const auto path = test::write_file("unknown.csv", "a,b,c,d\n1,2,1,10\n");
+  const std::string message = error_of(path);
+  EXPECT_NE(message.find("line 1: column names 'a,b,c,d': expected x, y, p and t in any order"),
+            std::string::npos)
+      << message;
+  const auto twice = test::write_file("twice.csv", "x,x,p,t\n1,2,1,10\n");
+  EXPECT_NE(error_of(twice).find("column names 'x,x,p,t'"), std::string::npos) << error_of(twice);
+  const auto misplaced = test::write_file("misplaced.txt", "t x camera p y\n1 2 0 1 3\n");
+  EXPECT_NE(error_of(misplaced).find("column names 't x camera p y'"), std::string::npos)
+      << error_of(misplaced);
+}
+
 TEST(BadInput, NotANumberNamesTheLine) {
   const auto path = test::write_file("nan.txt", "1 2 3 1\n2 two 3 1\n");
   EXPECT_NE(error_of(path).find("line 2: x, y, p '"), std::string::npos) << error_of(path);
