@@ -106,7 +106,6 @@ add_library(threefold_runner STATIC
   designs/design_runner.cpp
   model_ir/ir_backend.cpp
   model_cycle/model_backend.cpp
-  model_cycle/latency_histogram.cpp
   model_cycle/timing_report.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle

@@ -52,6 +52,7 @@ add_library(threefold_cycle STATIC
   cycle/depth_search.cpp
   cycle/board_profile.cpp
   cycle/wave_recorder.cpp
+  cycle/latency_histogram.cpp
 )
 target_include_directories(threefold_cycle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(threefold_cycle PUBLIC SC_CPLUSPLUS=201703L)

@@ -42,10 +42,10 @@ threefold_gtest(stereo_tests AREA stereo LABEL unit
           unit/stereo/streamed_reference_test.cpp
   LIBS threefold_stereo threefold_sim threefold_test_support)
 
-# The seed designs' streamed input and the cycle model's latency histogram (bounded memory).
+# The seed designs' streamed input (bounded memory).
 threefold_gtest(designs_tests AREA designs LABEL unit
-  SOURCES unit/designs/event_packets_test.cpp unit/designs/latency_histogram_test.cpp
-  LIBS threefold_runner)
+  SOURCES unit/designs/event_packets_test.cpp
+  LIBS threefold_designs threefold_test_support)
 
 threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120
   SOURCES integration/reference_quality_test.cpp
@@ -133,7 +133,7 @@ add_dependencies(model_scene_tests bundled_scene)
 
 # The cycle model's runtime on small kernels (SystemC; one process, many simulations).
 threefold_gtest(cycle_model_tests AREA model LABEL model TIMEOUT 300
-  SOURCES model/cycle_model_test.cpp
+  SOURCES model/cycle_model_test.cpp model/latency_histogram_test.cpp
   LIBS threefold_cycle threefold_designs)
 
 # ---- begin: repeatable options take one value per occurrence --------------------------------
@@ -222,6 +222,11 @@ function(cli_absent name status absent)
   set_tests_properties(cli/${name} PROPERTIES LABELS unit TIMEOUT 60)
 endfunction()
 check_golden(run_one_camera_only 1 run --design software ${one_camera})
+# eval of a whole run's output against the truth of its first half warns, with both spans and
+# the density over the common span, instead of reporting a doubled density and blaming
+# coordinates for the events without truth.
+check_golden(eval_spans_differ 0 eval tests/data/cli/eval_disparities_whole.csv
+             tests/data/cli/eval_truth_first_half.txt --sensor 32x8)
 cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin
   run --design software ${one_camera} -o ${cli_out}/one_camera)
 check_golden(run_same_file_twice 1 run --design channels --target golden ${one_camera} ${one_camera})

@@ -44,7 +44,8 @@ class CreatedFiles {
   std::vector<std::filesystem::path> paths_;
 };
 
-// Prints the skipped-record report of a reader to stderr when anything was skipped.
+// Prints to stderr what a reader had to change or skip: times rounded to whole microseconds (a
+// likely wrong --time-unit), skipped records.
 void report_bad_records(const EventReader& reader);
 
 }  // namespace threefold::cli

@@ -60,8 +60,9 @@ void run_eval(const EvalArgs& args) {
   if (!args.truth.empty()) {
     fmt::print("  with ground truth  {} ({} without: noise or no left event at (t, x, y))\n",
                with_commas(r.evaluated), with_commas(r.without_truth));
-    // Most events without truth is not noise: the two files do not describe the same pixels.
-    if (r.without_truth > r.evaluated)
+    // Most events without truth is not noise: the two files do not describe the same pixels
+    // (unless they cover different times: said below).
+    if (r.without_truth - r.without_truth_outside_truth_span > r.evaluated)
       fmt::print(stderr,
                  "warning: {} of {} disparity events have no ground truth at their (t, x, y): "
                  "the files likely disagree on coordinates, not noise. Is the truth file "
@@ -75,6 +76,17 @@ void run_eval(const EvalArgs& args) {
     fmt::print(
         "  density            {:.4f} disparity events per left input event ({} left events)\n",
         r.density(), with_commas(r.left_input_events));
+    // An output of part of the recording against the whole truth, or the other way round.
+    if (r.disparity_events > 0 && (r.truth_span_covered() < 0.95 || r.output_span_covered() < 0.95))
+      fmt::print(stderr,
+                 "warning: the disparity events cover t = {} .. {} us, the ground truth's left "
+                 "events t = {} .. {} us: {:.1f}% of the truth's span and {:.1f}% of the "
+                 "output's are common to both ({} disparity events without truth lie outside "
+                 "the truth's span). Over the common span the density is {:.4f}. Were both made "
+                 "from the same recording, whole?\n",
+                 r.output_span_us[0], r.output_span_us[1], r.truth_span_us[0], r.truth_span_us[1],
+                 100 * r.truth_span_covered(), 100 * r.output_span_covered(),
+                 with_commas(r.without_truth_outside_truth_span), r.density_in_common_span());
   }
   fmt::print("  largest peaks      {}\n", fmt::join(peaks, ", "));
   print_histogram(r);

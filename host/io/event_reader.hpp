@@ -40,6 +40,10 @@ class EventReader {
   uint64_t trigger_words() const { return trigger_words_; }
   uint64_t other_words() const { return other_words_; }
   const std::filesystem::path& path() const { return source_.path(); }
+  // Text times with a fraction of a microsecond, rounded to whole microseconds: a file in
+  // seconds read as microseconds shows here. The first one as "line N: 'text'".
+  uint64_t rounded_time_events() const { return rounded_time_events_; }
+  const std::string& first_rounded_time() const { return first_rounded_time_; }
 
  protected:
   EventReader(ByteSource source, ReadOptions options)
@@ -59,6 +63,8 @@ class EventReader {
   StreamHeader header_;
   BadRecordLog bad_records_;
   uint64_t held_time_events_ = 0;
+  uint64_t rounded_time_events_ = 0;
+  std::string first_rounded_time_;
   uint64_t trigger_words_ = 0;
   uint64_t other_words_ = 0;
   uint32_t limit_x_ = ~0u, limit_y_ = ~0u;

@@ -236,7 +236,8 @@ class TextReader final : public EventReader {
     const std::string_view p_field = f[column_[3]];
 
     int64_t t = 0;
-    if (!parse_time(t_field, t)) {
+    bool rounded = false;
+    if (!parse_time(t_field, t, rounded)) {
       bad_record(where, BadRecordKind::bad_value,
                  fmt::format("timestamp '{}' is not a number", t_field));
       return;
@@ -296,17 +297,23 @@ class TextReader final : public EventReader {
       return;
     }
     last = t;
+    if (rounded && rounded_time_events_++ == 0)
+      first_rounded_time_ = fmt::format("line {}: '{}'", line_number_, t_field);
     chunk.events.push_back(
         Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), polarity, camera});
     if (count == 6) chunk.ground_truth.push_back(ground_truth);
   }
 
-  bool parse_time(std::string_view field, int64_t& t) const {
+  // `rounded`: the time had a fraction of a microsecond.
+  bool parse_time(std::string_view field, int64_t& t, bool& rounded) const {
     const bool integral = field.find_first_of(".eE") == std::string_view::npos;
     if (integral && options_.time_unit == TimeUnit::microseconds) return parse_number(field, t);
     double value = 0;
     if (!parse_number(field, value) || !std::isfinite(value)) return false;
-    t = static_cast<int64_t>(std::llround(value * unit_to_us(options_.time_unit)));
+    const double us = value * unit_to_us(options_.time_unit);
+    t = static_cast<int64_t>(std::llround(us));
+    rounded =
+        std::abs(us - double(t)) > std::max(1e-6, std::abs(us) * 1e-12);  // beyond float error
     return true;
   }
 

@@ -11,7 +11,7 @@
 #include "backends/kernel_arguments.hpp"
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
-#include "model_cycle/latency_histogram.hpp"
+#include "cycle/latency_histogram.hpp"
 #include "native/native_module.hpp"
 #include "stereo/stereo_config.h"
 #include "support/run_process.hpp"

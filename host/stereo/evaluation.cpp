@@ -26,6 +26,9 @@ void count(EvaluationResult& r, std::span<const DisparityEvent> events) {
   for (const DisparityEvent& e : events) {
     if (e.disparity >= r.histogram.size()) r.histogram.resize(e.disparity + 1u, 0);
     ++r.histogram[e.disparity];
+    if (r.output_span_us[1] < r.output_span_us[0]) r.output_span_us[0] = e.t_us;
+    r.output_span_us[0] = std::min(r.output_span_us[0], e.t_us);
+    r.output_span_us[1] = std::max(r.output_span_us[1], e.t_us);
   }
 }
 
@@ -38,6 +41,22 @@ std::vector<int> EvaluationResult::largest_peaks(size_t k) const {
                    [&](int a, int b) { return histogram[size_t(a)] > histogram[size_t(b)]; });
   order.resize(std::min(k, order.size()));
   return order;
+}
+
+namespace {
+double covered(const std::array<int64_t, 2>& span, const std::array<int64_t, 2>& other) {
+  const int64_t length = span[1] - span[0];
+  if (length <= 0) return 1;
+  const int64_t overlap = std::min(span[1], other[1]) - std::max(span[0], other[0]);
+  return std::clamp(double(overlap) / double(length), 0.0, 1.0);
+}
+}  // namespace
+
+double EvaluationResult::truth_span_covered() const {
+  return covered(truth_span_us, output_span_us);
+}
+double EvaluationResult::output_span_covered() const {
+  return covered(output_span_us, truth_span_us);
 }
 
 EvaluationResult evaluate(std::span<const DisparityEvent> events) {
@@ -63,13 +82,20 @@ EvaluationResult evaluate(std::span<const DisparityEvent> events,
       const Event& e = chunk.events[i];
       if (e.camera != Camera::left) continue;
       ++r.left_input_events;
+      if (r.truth_span_us[1] < r.truth_span_us[0]) r.truth_span_us[0] = e.t_us;
+      r.truth_span_us[1] = std::max(r.truth_span_us[1], e.t_us);
+      r.left_events_in_output_span +=
+          e.t_us >= r.output_span_us[0] && e.t_us <= r.output_span_us[1];
       truth[{e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16}] = chunk.ground_truth[i];
     }
   }
   for (const DisparityEvent& e : events) {
+    const bool in_truth_span = e.t_us >= r.truth_span_us[0] && e.t_us <= r.truth_span_us[1];
+    r.disparity_events_in_truth_span += in_truth_span;
     const auto it = truth.find({e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16});
     if (it == truth.end() || !std::isfinite(it->second)) {
       ++r.without_truth;
+      r.without_truth_outside_truth_span += !in_truth_span;
       continue;
     }
     const double error = std::abs(double(e.disparity) - double(it->second));

@@ -236,6 +236,21 @@ TEST(BadInput, UnknownColumnNamesAreAnError) {
       << error_of(misplaced);
 }
 
+// A file in seconds read as microseconds rounds every time to 0 or 1: counted, with the first,
+// so the commands can warn instead of running on garbage times.
+TEST(BadInput, FractionsOfAMicrosecondAreCounted) {
+  const auto seconds = test::write_file("seconds.txt", "0.000100 1 2 1\n0.000250 3 4 0\n2 5 6 1\n");
+  auto reader = open_reader(seconds);
+  EXPECT_EQ(test::read_all(*reader).size(), 3u);
+  EXPECT_EQ(reader->rounded_time_events(), 2u);
+  EXPECT_EQ(reader->first_rounded_time(), "line 1: '0.000100'");
+  ReadOptions in_seconds;
+  in_seconds.time_unit = TimeUnit::seconds;
+  auto right_unit = open_reader(seconds, in_seconds);
+  EXPECT_EQ(test::read_all(*right_unit).size(), 3u);
+  EXPECT_EQ(right_unit->rounded_time_events(), 0u);
+}
+
 TEST(BadInput, NotANumberNamesTheLine) {
   const auto path = test::write_file("nan.txt", "1 2 3 1\n2 two 3 1\n");
   EXPECT_NE(error_of(path).find("line 2: x, y, p '"), std::string::npos) << error_of(path);

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <random>
 
-#include "model_cycle/latency_histogram.hpp"
+#include "cycle/latency_histogram.hpp"
 
 namespace threefold::model {
 namespace {

@@ -1,4 +1,4 @@
-#include "model_cycle/latency_histogram.hpp"
+#include "cycle/latency_histogram.hpp"
 
 #include <bit>
 #include <stdexcept>
