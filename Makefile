@@ -52,13 +52,16 @@ test-sanitize: setup
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
 
-# ThreadSanitizer over the concurrent parts: the thread runtime (golden and ir builds' channels),
-# the PoCL rings and their host threads, the cycle model's host threads (label "concurrent").
+# ThreadSanitizer over the concurrent parts: the thread runtime (golden and ir builds' channels,
+# its unit tests and every testbench on golden and ir), the PoCL rings and their host threads
+# (the testbenches on pocl, the seed designs on PoCL). The cycle model's host threads are
+# SystemC coroutines on one OS thread: nothing there for TSan to see.
 test-tsan: setup
 	@cmake -S . -B $(TSAN_DIR) -G Ninja $(SANITIZE_CMAKE_FLAGS) -DTHREEFOLD_SANITIZE=thread \
 	  > $(TSAN_DIR).configure.log 2>&1 || (cat $(TSAN_DIR).configure.log; exit 1)
 	@cmake --build $(TSAN_DIR) -j $(JOBS)
-	@$(SANITIZER_ENV) ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) -L concurrent
+	@$(SANITIZER_ENV) ctest --test-dir $(TSAN_DIR) --output-on-failure -j $(JOBS) -LE slow \
+	  -R '^runtime/|^testbench/(sdk|pocl)_|^pocl/'
 
 bench: build
 	@scripts/bench.sh $(BUILD_DIR)

@@ -125,7 +125,7 @@ class DatReader final : public EventReader {
       if constexpr (legacy) {
         x = r.data & 0x1FF;
         y = (r.data >> 9) & 0xFF;
-        p = (r.data >> 17) & 0x1;
+        p = r.data >> 17;  // above 1 when bits the legacy layout lacks are set: a bad record
       } else {
         x = r.data & 0x3FFF;
         y = (r.data >> 14) & 0x3FFF;
@@ -147,6 +147,14 @@ class DatReader final : public EventReader {
   bool accept_slow(const Record& r, uint32_t x, uint32_t y, uint32_t p, int64_t& t,
                    uint64_t offset) {
     const auto where = FileLocation::byte(offset);
+    // First: with bits the legacy layout lacks, its x and y are no coordinates either.
+    if (p > 1 && legacy_) {
+      bad_record(where, BadRecordKind::bad_value,
+                 fmt::format("data 0x{:08x} uses bits above 17, which the legacy layout does not "
+                             "have ({}): a CD-layout file? (--dat-layout cd)",
+                             r.data, header_.detail));
+      return false;
+    }
     if (x >= limit_x_ || y >= limit_y_) {
       bad_record(
           where, BadRecordKind::outside_sensor,

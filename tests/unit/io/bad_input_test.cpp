@@ -251,6 +251,20 @@ TEST(BadInput, FractionsOfAMicrosecondAreCounted) {
   EXPECT_EQ(right_unit->rounded_time_events(), 0u);
 }
 
+// --dat-layout legacy on a CD file would read x and y from the wrong bits without a word: the
+// bits the legacy layout lacks make each such record a bad record, naming why.
+TEST(BadInput, LegacyLayoutOnACdFileIsAnError) {
+  const auto path = test::write_file("cd-as-legacy.dat", cd_dat({{10, 1, 20, 1}, {20, 3, 4, 0}}));
+  ReadOptions legacy;
+  legacy.dat_layout = DatLayoutChoice::legacy;
+  const std::string message = error_of(path, legacy);
+  EXPECT_NE(message.find("uses bits above 17, which the legacy layout does not have (layout: "
+                         "given by option): a CD-layout file? (--dat-layout cd)"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(error_of(path), "");  // read as what it is
+}
+
 TEST(BadInput, NotANumberNamesTheLine) {
   const auto path = test::write_file("nan.txt", "1 2 3 1\n2 two 3 1\n");
   EXPECT_NE(error_of(path).find("line 2: x, y, p '"), std::string::npos) << error_of(path);
