@@ -225,6 +225,10 @@ check_golden(run_one_camera_only 1 run --design software ${one_camera})
 # eval of a whole run's output against the truth of its first half warns, with both spans and
 # the density over the common span, instead of reporting a doubled density and blaming
 # coordinates for the events without truth.
+# info on a stream shorter than the peak rate's window prints no peak rate (it was below the mean).
+check_golden(info_short_stream 0 info tests/data/cli/short_stream.txt)
+# A file in seconds read as microseconds: the rounding is warned about, naming --time-unit.
+check_golden(info_times_in_seconds 0 info tests/data/cli/times_in_seconds.txt)
 check_golden(eval_spans_differ 0 eval tests/data/cli/eval_disparities_whole.csv
              tests/data/cli/eval_truth_first_half.txt --sensor 32x8)
 cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin

@@ -50,10 +50,17 @@ void print_camera(const CameraStats& s, const char* indent) {
   if (s.events == 0) return;
   fmt::print("{}time span    {} .. {} us ({:.3f} ms)\n", indent, s.first_t_us, s.last_t_us,
              s.span_us() / 1e3);
-  fmt::print("{}mean rate    {}\n", indent, format_rate(s.mean_rate_ev_per_s()));
-  fmt::print("{}peak rate    {} (1 ms window at {} us, {} events)\n", indent,
-             format_rate(s.peak_rate_ev_per_s()), s.peak_window_start_us,
-             with_commas(s.peak_window_events));
+  // Rates of a stream shorter than the peak's window say nothing (a mean above the peak).
+  if (s.span_us() <= 0)
+    fmt::print("{}mean rate    n/a (every event at one time)\n", indent);
+  else
+    fmt::print("{}mean rate    {}\n", indent, format_rate(s.mean_rate_ev_per_s()));
+  if (s.span_us() < CameraStats::peak_window_us)
+    fmt::print("{}peak rate    n/a (the events span less than the 1 ms window)\n", indent);
+  else
+    fmt::print("{}peak rate    {} (1 ms window at {} us, {} events)\n", indent,
+               format_rate(s.peak_rate_ev_per_s()), s.peak_window_start_us,
+               with_commas(s.peak_window_events));
   const double on = 100.0 * static_cast<double>(s.positive) / static_cast<double>(s.events);
   fmt::print("{}polarity     {:.1f}% ON, {:.1f}% OFF\n", indent, on, 100.0 - on);
 }
