@@ -44,7 +44,7 @@ threefold_gtest(stereo_tests AREA stereo LABEL unit
 
 # The seed designs' streamed input (bounded memory).
 threefold_gtest(designs_tests AREA designs LABEL unit
-  SOURCES unit/designs/event_packets_test.cpp
+  SOURCES unit/designs/event_packets_test.cpp unit/designs/golden_library_test.cpp
   LIBS threefold_designs threefold_test_support)
 
 threefold_gtest(reference_quality_tests AREA reference LABEL unit TIMEOUT 120

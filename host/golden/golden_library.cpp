@@ -16,8 +16,12 @@ namespace {
 constexpr const char* compiler = "g++";
 // One string, as the cache key hashes it; split at spaces into arguments. A sanitizer build of
 // threefold builds the kernel libraries with its sanitizers, so they check the kernels too.
+// -fno-gnu-unique: g++ makes an inline function's statics (the channel registry) unique across
+// the whole process, so a second kernel library loaded beside the first would report (and after
+// the first is unloaded, read) the first's channels: AddressSanitizer found it.
 constexpr const char* compile_flags =
-    "-std=c++20 -O3 -shared -fPIC -Wl,-Bsymbolic -w " THREEFOLD_GOLDEN_SANITIZE_FLAGS;
+    "-std=c++20 -O3 -shared -fPIC -Wl,-Bsymbolic -fno-gnu-unique "
+    "-w " THREEFOLD_GOLDEN_SANITIZE_FLAGS;
 
 std::vector<std::string> split_words(const std::string& text) {
   std::vector<std::string> words;
