@@ -30,7 +30,8 @@ std::string kernel_kind(const model::KernelInfo& k) {
 
 void run_check(const CheckOptions& options) {
   model::SdkModule module = compile_kernel_file(options.source);
-  const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
+  model::ChannelGraph graph;
+  const std::vector<model::CheckFinding> findings = kernel_file_findings(module, &graph);
   const model::SdkProgram& program = module.program;
 
   fmt::print("{}: {} kernel{}, {} channel declaration{}\n", options.source.file.string(),
@@ -51,9 +52,6 @@ void run_check(const CheckOptions& options) {
   for (const model::ChannelUse& u : graph.uses)
     fmt::print("  {:<24} {:<20} {:<16} {}{}\n", u.kernel, u.operation, u.channel, u.location,
                u.host_pipe ? " (host pipe)" : "");
-  std::vector<model::CheckFinding> findings = graph.findings;
-  for (const std::string& message : model::missing_c_models(program))
-    findings.push_back({model::CheckFinding::Severity::error, message});
   // clang's own warnings (printed as a compiler prints them, before this) count too.
   size_t errors = 0, warnings = 0;
   for (size_t at = module.warnings.find(": warning: "); at != std::string::npos;

@@ -220,6 +220,20 @@ void run_kernel_file_estimate(const EstimateArgs& args) {
   model::SdkSource source{args.kernel_file, args.spec.config.extra_defines, args.include_dirs,
                           args.c_models};
   model::SdkModule module = compile_kernel_file(source);
+  // What aoc would refuse is not priced: the same rules as threefold check.
+  size_t errors = 0;
+  for (const model::CheckFinding& f : kernel_file_findings(module)) {
+    const bool is_error = f.severity == model::CheckFinding::Severity::error;
+    errors += is_error;
+    fmt::print(stderr, "{}: {}\n", is_error ? "error" : "warning", f.message);
+  }
+  if (errors > 0) {
+    fmt::print(stderr,
+               "estimate: {} error{} in {} (what threefold check reports, and aoc or the "
+               "model would refuse): nothing priced\n",
+               errors, errors == 1 ? "" : "s", args.kernel_file.string());
+    throw ExitStatus{1};
+  }
   const DesignEstimate estimate =
       model::estimate_sdk_module(args.kernel_file.stem().string(), *module.module, args.cost_model);
   print_design(estimate, args.brief);

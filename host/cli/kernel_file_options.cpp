@@ -59,4 +59,14 @@ model::SdkModule compile_kernel_file(const model::SdkSource& source) {
   }
 }
 
+std::vector<model::CheckFinding> kernel_file_findings(const model::SdkModule& module,
+                                                      model::ChannelGraph* graph) {
+  model::ChannelGraph checked = model::check_channels(*module.module, module.program);
+  std::vector<model::CheckFinding> findings = checked.findings;
+  for (const std::string& message : model::missing_c_models(module.program))
+    findings.push_back({model::CheckFinding::Severity::error, message});
+  if (graph) *graph = std::move(checked);
+  return findings;
+}
+
 }  // namespace threefold::cli
