@@ -20,6 +20,11 @@ if(ABSENT)
 endif()
 execute_process(COMMAND ${command} WORKING_DIRECTORY "${DIR}" OUTPUT_VARIABLE out
                 ERROR_VARIABLE err RESULT_VARIABLE status)
+# Under AddressSanitizer (make test-sanitize) a command whose NDRange work-items switch contexts
+# prints ASan's one-time note about swapcontext; it is not the command's output. A real report
+# still fails the test by its exit status (86).
+string(REGEX REPLACE "==[0-9]+==WARNING: ASan doesn't fully support makecontext/swapcontext[^\n]*\n"
+       "" err "${err}")
 # ABSENT: a file the command must not leave behind (a failed command's partial output).
 if(ABSENT AND EXISTS "${ABSENT}")
   message(FATAL_ERROR "${ABSENT} exists after the command: a failed command left its output")
