@@ -47,38 +47,33 @@ end=$(date +%s.%N)
 awk -v s="$start" -v e="$end" -v n="$(wc -l < "$large")" \
   'BEGIN { printf "check: %d lines in %.3f s (%s)\n", n, e - s, (e - s < 1) ? "target met" : "TARGET MISSED" }'
 echo
-echo "== huge streams in bounded memory: the software reference, streamed, on the bundled scene tiled"
-echo "   to 10 M and 100 M events, disparity events written (target: peak RSS ratio <= 1.2)"
 huge="$build_dir/bench/huge"
-peak_of() { sed -n 's/^  peak memory *\([0-9.]*\) MiB.*/\1/p' <<<"$1"; }
-declare -A peak
-for events in 10000000 100000000; do
-  "$build_dir/tests/bench/tile_recording" "$scene/left.dat" "$scene/right.dat" "$events" "$huge/$events" > /dev/null
-  out=$("$build_dir/threefold" run --design software "$huge/$events/left.dat" "$huge/$events/right.dat" -o "$huge/$events/disparities")
-  grep -q "DOES NOT BALANCE" <<<"$out" && { echo "$out"; echo "bench: the stage accounting does not balance"; exit 1; }
-  peak[$events]=$(peak_of "$out")
-  echo "  $events events wanted:"
-  grep -E "^  (input events|disparity events|wall time|simulator speed|peak memory)|^    " <<<"$out"
-  rm -rf "$huge/$events"
-done
-ratio=$(awk -v a="${peak[10000000]}" -v b="${peak[100000000]}" 'BEGIN { printf "%.3f", b / a }')
-echo "peak RSS ${peak[10000000]} MiB at 10 M events, ${peak[100000000]} MiB at 100 M: ratio ${ratio} (target <= 1.2)"
-awk -v r="$ratio" 'BEGIN { exit !(r <= 1.2) }' || { echo "bench: peak memory grows with the stream"; exit 1; }
+# bounded_memory WHAT SMALL LARGE RUN-ARGS...: `threefold run RUN-ARGS` on the bundled scene tiled
+# to SMALL and LARGE events, disparity events written; its figures, and the peak RSS ratio
+# (target <= 1.2).
+bounded_memory() {
+  local what=$1 small=$2 large=$3
+  shift 3
+  local -A peak
+  echo "== huge streams in bounded memory: $what, streamed, on the bundled scene tiled to $small"
+  echo "   and $large events, disparity events written (target: peak RSS ratio <= 1.2)"
+  for events in "$small" "$large"; do
+    "$build_dir/tests/bench/tile_recording" "$scene/left.dat" "$scene/right.dat" "$events" "$huge/$events" > /dev/null
+    out=$("$build_dir/threefold" run "$@" "$huge/$events/left.dat" "$huge/$events/right.dat" -o "$huge/$events/disparities")
+    grep -q "DOES NOT BALANCE" <<<"$out" && { echo "$out"; echo "bench: the stage accounting does not balance"; exit 1; }
+    peak[$events]=$(sed -n 's/^  peak memory *\([0-9.]*\) MiB.*/\1/p' <<<"$out")
+    echo "  $events events wanted:"
+    grep -E "^  (input events|level events|aggregated events|disparity events|wall time|simulator speed|peak memory|display rate|latency)|^    (device|disparity|aggregation|levels) " <<<"$out"
+    rm -rf "${huge:?}/$events"
+  done
+  ratio=$(awk -v a="${peak[$small]}" -v b="${peak[$large]}" 'BEGIN { printf "%.3f", b / a }')
+  echo "$what: peak RSS ${peak[$small]} MiB at $small events, ${peak[$large]} MiB at $large: ratio ${ratio} (target <= 1.2)"
+  awk -v r="$ratio" 'BEGIN { exit !(r <= 1.2) }' || { echo "bench: $what's peak memory grows with the stream"; exit 1; }
+}
+bounded_memory "the software reference" 10000000 100000000 --design software
 echo
 # The cycle model runs at about 35 k input events per wall second: 10 M and 100 M events take
 # about 5 and 50 minutes. BENCH_MODEL_EVENTS="1000000 10000000" make bench is the quick check.
 read -r -a model_sizes <<<"${BENCH_MODEL_EVENTS:-10000000 100000000}"
-echo "== huge streams in bounded memory: the cycle model (channels design), streamed, on the bundled"
-echo "   scene tiled to ${model_sizes[0]} and ${model_sizes[1]} events (target: peak RSS ratio <= 1.2)"
-for events in "${model_sizes[@]}"; do
-  "$build_dir/tests/bench/tile_recording" "$scene/left.dat" "$scene/right.dat" "$events" "$huge/$events" > /dev/null
-  out=$("$build_dir/threefold" run --design channels --target model "$huge/$events/left.dat" "$huge/$events/right.dat" -o "$huge/$events/disparities")
-  grep -q "DOES NOT BALANCE" <<<"$out" && { echo "$out"; echo "bench: the stage accounting does not balance"; exit 1; }
-  peak[$events]=$(peak_of "$out")
-  echo "  $events events wanted:"
-  grep -E "^  (input events|level events|disparity events|wall time|simulator speed|peak memory|display rate|latency)|^    (device|disparity)" <<<"$out"
-  rm -rf "$huge/$events"
-done
-ratio=$(awk -v a="${peak[${model_sizes[0]}]}" -v b="${peak[${model_sizes[1]}]}" 'BEGIN { printf "%.3f", b / a }')
-echo "cycle model peak RSS ${peak[${model_sizes[0]}]} MiB at ${model_sizes[0]} events, ${peak[${model_sizes[1]}]} MiB at ${model_sizes[1]}: ratio ${ratio} (target <= 1.2)"
-awk -v r="$ratio" 'BEGIN { exit !(r <= 1.2) }' || { echo "bench: the cycle model's peak memory grows with the stream"; exit 1; }
+bounded_memory "the cycle model (channels design)" "${model_sizes[0]}" "${model_sizes[1]}" \
+  --design channels --target model

@@ -82,7 +82,7 @@ void print_device_accounting(const DesignRun& r) {
                         left_out + right_out == r.counts.aggregated_events;
   fmt::print("  stage accounting   in = out + merged{}\n",
              balanced ? "" : "   DOES NOT BALANCE (a bug in threefold: please report it)");
-  const char* what = r.device_stage == "levels" ? "levels" : "aggregated";
+  const char* what = r.device_stage == "levels" ? "level" : "aggregated";
   for (size_t c = 0; c < 2; ++c)
     fmt::print("    device {:<5}       {} = {} out ({} events) + {} merged on the device\n",
                c == 0 ? "left" : "right", with_commas(in[c]), with_commas(out[c]), what,

@@ -2,16 +2,8 @@
 # is given, compares what it printed (stdout, then stderr) with that golden file; when ABSENT is
 # given, that file must not exist afterwards.
 # Update a golden with: THREEFOLD_UPDATE_GOLDEN=1 ctest -R <test>
-set(command "")
-set(after FALSE)
-math(EXPR last "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last})
-  if(after)
-    list(APPEND command "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(after TRUE)
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/arguments_after_dashes.cmake)
+set(command ${after_dashes})
 if(NOT DIR)
   set(DIR ".")
 endif()

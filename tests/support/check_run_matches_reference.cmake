@@ -2,16 +2,8 @@
 # bytes (OUT.bin and OUT.csv) as `threefold run --design software`: the runs stream their input
 # and write as they go, so this checks the streamed path of a design against the reference.
 # Arguments: -DTHREEFOLD=path -DDESIGN= -DTARGET= -DOUT=folder, the inputs after `--`.
-set(inputs "")
-set(after FALSE)
-math(EXPR last "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last})
-  if(after)
-    list(APPEND inputs "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(after TRUE)
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/arguments_after_dashes.cmake)
+set(inputs ${after_dashes})
 set(reference "${OUT}/software_for_${DESIGN}_${TARGET}")  # one per test: they run in parallel
 set(design "${OUT}/${DESIGN}_${TARGET}")
 foreach(run "software;${reference}" "${DESIGN};${design}")

@@ -1,0 +1,11 @@
+# Sets `after_dashes` to the script's arguments after `--` (cmake -P script -- a b c).
+set(after_dashes "")
+set(after FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE ${last})
+  if(after)
+    list(APPEND after_dashes "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(after TRUE)
+  endif()
+endforeach()
