@@ -6,10 +6,17 @@
 namespace threefold {
 namespace {
 
+// One build under ThreadSanitizer: it instruments the ifunc resolver target_clones makes, and
+// the dynamic linker runs that before TSan is initialised (every program crashed at load).
+#if defined(__SANITIZE_THREAD__)
+#define THREEFOLD_CLONES_FOR_AVX2
+#else
+#define THREEFOLD_CLONES_FOR_AVX2 __attribute__((target_clones("avx2", "default")))
+#endif
+
 // sad[d] += |ll - lr[d]| for d in 0..n-1; built for AVX2 and for the baseline, picked at run time.
-__attribute__((target_clones("avx2", "default"))) void accumulate_sad(uint32_t* __restrict sad,
-                                                                      const int32_t* __restrict lr,
-                                                                      int32_t ll, int n) {
+THREEFOLD_CLONES_FOR_AVX2 void accumulate_sad(uint32_t* __restrict sad,
+                                              const int32_t* __restrict lr, int32_t ll, int n) {
   for (int d = 0; d < n; ++d) sad[d] += static_cast<uint32_t>(std::abs(ll - lr[d]));
 }
 
