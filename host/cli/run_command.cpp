@@ -77,9 +77,7 @@ void print_device_accounting(const DesignRun& r) {
   const auto& in = r.counts.input_per_camera;
   const auto& out = r.device_events_per_camera;
   const uint64_t left_out = out[0], right_out = out[1];
-  const bool balanced = out[0] <= in[0] && out[1] <= in[1] &&
-                        r.counts.disparity_events == left_out &&
-                        left_out + right_out == r.counts.aggregated_events;
+  const bool balanced = out[0] <= in[0] && out[1] <= in[1] && r.counts.disparity_events == left_out;
   fmt::print("  stage accounting   in = out + merged{}\n",
              balanced ? "" : "   DOES NOT BALANCE (a bug in threefold: please report it)");
   const char* what = r.device_stage == "levels" ? "level" : "aggregated";

@@ -100,7 +100,6 @@ class SeedHost {
       clock->device_events_received(count);
       clock->spend_cycles(uint64_t(std::llround(double(count) * cycles_per_event)), "host work");
     }
-    device_events_ += count;
     if (!outputs_.keep_device_events) run_.device_events.clear();
     if (outputs_.disparities) {
       disparities_ += run_.disparities.size();
@@ -109,8 +108,7 @@ class SeedHost {
     }
   }
 
-  // Every event the device returned, and every disparity event, kept or streamed.
-  uint64_t device_events() const { return device_events_; }
+  // Every disparity event, kept or streamed.
   uint64_t disparity_events() const { return disparities_ + run_.disparities.size(); }
 
  private:
@@ -120,7 +118,7 @@ class SeedHost {
   const DesignOutputs& outputs_;
   HostStages stages_;
   uint64_t origin_cycle_ = 0;
-  uint64_t device_events_ = 0, disparities_ = 0;
+  uint64_t disparities_ = 0;
 };
 
 namespace {
@@ -311,7 +309,7 @@ DesignRun run_seed_design(Design design, KernelBackend& backend, EventPackets& p
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.counts.input_events = packets.input_events();
   run.counts.input_per_camera = packets.input_per_camera();
-  run.counts.aggregated_events = host.device_events();
+  run.counts.aggregated_events = run.device_events_per_camera[0] + run.device_events_per_camera[1];
   run.counts.disparity_events = host.disparity_events();
   return run;
 }
