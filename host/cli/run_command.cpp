@@ -92,6 +92,32 @@ void print_device_accounting(const DesignRun& r) {
       with_commas(right_out));
 }
 
+// OUT.bin and OUT.csv (none for an empty base), written as a run goes; a run that fails before
+// finish() leaves no output behind.
+class StreamedOutput {
+ public:
+  StreamedOutput(std::string base, const StereoParams& params) : base_(std::move(base)) {
+    if (base_.empty()) return;
+    writer_.emplace(base_ + ".bin", base_ + ".csv", params.width, params.height);
+    created_.add(base_ + ".bin");
+    created_.add(base_ + ".csv");
+  }
+  void write(std::span<const DisparityEvent> events) {
+    if (writer_) writer_->write(events);
+  }
+  void finish() {
+    if (!writer_) return;
+    writer_->close();
+    created_.commit();
+    fmt::print("wrote {}.bin and {}.csv\n", base_, base_);
+  }
+
+ private:
+  std::string base_;
+  std::optional<DisparityWriter> writer_;
+  CreatedFiles created_;
+};
+
 // The software reference streams: chunks in, disparity events written as they come, so a stream
 // of any length runs in the memory of its frames.
 void run_software_streamed(RunArgs& args) {
@@ -100,27 +126,14 @@ void run_software_streamed(RunArgs& args) {
   check_distinct_cameras(args.inputs);
   adopt_sensor_size(stereo_sensor_size(args.inputs, args.read), params);
   auto source = StereoSource::open(args.inputs, args.read);
-  std::optional<DisparityWriter> writer;
-  CreatedFiles created;  // a run that fails half-way leaves no output behind
-  if (!base.empty()) {
-    writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
-    created.add(base + ".bin");
-    created.add(base + ".csv");
-  }
+  StreamedOutput output(base, params);
   ProgressLine progress("events");
   const StreamedReferenceRun r = run_reference_streamed(
-      source, params,
-      [&](std::span<const DisparityEvent> events) {
-        if (writer) writer->write(events);
-      },
+      source, params, [&](std::span<const DisparityEvent> events) { output.write(events); },
       [&](uint64_t input_events) { progress.update(input_events); });
   progress.clear();
   check_both_cameras(r.counts.input_per_camera, args.inputs, args.read);
-  if (writer) {
-    writer->close();
-    created.commit();
-    fmt::print("wrote {}.bin and {}.csv\n", base, base);
-  }
+  output.finish();
   for (const EventReader* reader : source.readers()) report_bad_records(*reader);
   print_design_line(args, "");
   fmt::print(
@@ -174,29 +187,18 @@ void run(RunArgs& args) {
   check_both_cameras(events_per_camera, args.inputs, args.read);
   auto source = StereoSource::open(args.inputs, args.read);
   EventPackets packets(source, args.spec.config.packet_events);
-  std::optional<DisparityWriter> writer;
-  CreatedFiles created;  // a run that fails half-way (a deadlock) leaves no output behind
-  if (!base.empty()) {
-    writer.emplace(base + ".bin", base + ".csv", params.width, params.height);
-    created.add(base + ".bin");
-    created.add(base + ".csv");
-  }
+  StreamedOutput output(base, params);  // a deadlock leaves none behind
   ProgressLine progress("events");
   DesignOutputs outputs;
   outputs.keep_device_events = false;
   outputs.disparities = [&](std::span<const DisparityEvent> events) {
-    if (writer) writer->write(events);
+    output.write(events);
     progress.update(packets.input_events());
   };
   const RunOutcome outcome = run_design_streamed(args.spec, packets, window, outputs);
   progress.clear();
   const DesignRun& r = outcome.run;
-
-  if (writer) {
-    writer->close();
-    created.commit();
-    fmt::print("wrote {}.bin and {}.csv\n", base, base);
-  }
+  output.finish();
   for (const EventReader* reader : source.readers()) report_bad_records(*reader);
   print_design_line(args, args.target);
   fmt::print("  ran as             {}\n", outcome.execution_mode);
