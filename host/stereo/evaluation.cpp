@@ -21,14 +21,20 @@ struct PixelTimeHash {
   }
 };
 
+// A span {first, last} grown to hold t; {0, -1} is empty.
+void extend(std::array<int64_t, 2>& span, int64_t t) {
+  if (span[1] < span[0])
+    span = {t, t};
+  else
+    span = {std::min(span[0], t), std::max(span[1], t)};
+}
+
 void count(EvaluationResult& r, std::span<const DisparityEvent> events) {
   r.disparity_events = events.size();
   for (const DisparityEvent& e : events) {
     if (e.disparity >= r.histogram.size()) r.histogram.resize(e.disparity + 1u, 0);
     ++r.histogram[e.disparity];
-    if (r.output_span_us[1] < r.output_span_us[0]) r.output_span_us[0] = e.t_us;
-    r.output_span_us[0] = std::min(r.output_span_us[0], e.t_us);
-    r.output_span_us[1] = std::max(r.output_span_us[1], e.t_us);
+    extend(r.output_span_us, e.t_us);
   }
 }
 
@@ -82,8 +88,7 @@ EvaluationResult evaluate(std::span<const DisparityEvent> events,
       const Event& e = chunk.events[i];
       if (e.camera != Camera::left) continue;
       ++r.left_input_events;
-      if (r.truth_span_us[1] < r.truth_span_us[0]) r.truth_span_us[0] = e.t_us;
-      r.truth_span_us[1] = std::max(r.truth_span_us[1], e.t_us);
+      extend(r.truth_span_us, e.t_us);
       r.left_events_in_output_span +=
           e.t_us >= r.output_span_us[0] && e.t_us <= r.output_span_us[1];
       truth[{e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16}] = chunk.ground_truth[i];
