@@ -53,15 +53,12 @@ void run_check(const CheckOptions& options) {
     fmt::print("  {:<24} {:<20} {:<16} {}{}\n", u.kernel, u.operation, u.channel, u.location,
                u.host_pipe ? " (host pipe)" : "");
   // clang's own warnings (printed as a compiler prints them, before this) count too.
-  size_t errors = 0, warnings = 0;
+  const FindingCounts counts = print_findings(findings);
+  const size_t errors = counts.errors;
+  size_t warnings = counts.warnings;
   for (size_t at = module.warnings.find(": warning: "); at != std::string::npos;
        at = module.warnings.find(": warning: ", at + 1))
     ++warnings;
-  for (const model::CheckFinding& f : findings) {
-    const bool is_error = f.severity == model::CheckFinding::Severity::error;
-    (is_error ? errors : warnings)++;
-    fmt::print(stderr, "{}: {}\n", is_error ? "error" : "warning", f.message);
-  }
   fmt::print("check: {} error{}, {} warning{}\n", errors, errors == 1 ? "" : "s", warnings,
              warnings == 1 ? "" : "s");
 

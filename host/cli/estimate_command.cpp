@@ -221,12 +221,7 @@ void run_kernel_file_estimate(const EstimateArgs& args) {
                           args.c_models};
   model::SdkModule module = compile_kernel_file(source);
   // What aoc would refuse is not priced: the same rules as threefold check.
-  size_t errors = 0;
-  for (const model::CheckFinding& f : kernel_file_findings(module)) {
-    const bool is_error = f.severity == model::CheckFinding::Severity::error;
-    errors += is_error;
-    fmt::print(stderr, "{}: {}\n", is_error ? "error" : "warning", f.message);
-  }
+  const size_t errors = print_findings(kernel_file_findings(module)).errors;
   if (errors > 0) {
     fmt::print(stderr,
                "estimate: {} error{} in {} (what threefold check reports, and aoc or the "

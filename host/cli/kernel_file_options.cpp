@@ -69,4 +69,14 @@ std::vector<model::CheckFinding> kernel_file_findings(const model::SdkModule& mo
   return findings;
 }
 
+FindingCounts print_findings(const std::vector<model::CheckFinding>& findings) {
+  FindingCounts counts;
+  for (const model::CheckFinding& f : findings) {
+    const bool is_error = f.severity == model::CheckFinding::Severity::error;
+    (is_error ? counts.errors : counts.warnings)++;
+    fmt::print(stderr, "{}: {}\n", is_error ? "error" : "warning", f.message);
+  }
+  return counts;
+}
+
 }  // namespace threefold::cli

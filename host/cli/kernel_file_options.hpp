@@ -23,4 +23,10 @@ model::SdkModule compile_kernel_file(const model::SdkSource& source);
 std::vector<model::CheckFinding> kernel_file_findings(const model::SdkModule& module,
                                                       model::ChannelGraph* graph = nullptr);
 
+// Prints each finding to stderr as "error: ..." or "warning: ..."; returns how many of each.
+struct FindingCounts {
+  size_t errors = 0, warnings = 0;
+};
+FindingCounts print_findings(const std::vector<model::CheckFinding>& findings);
+
 }  // namespace threefold::cli
