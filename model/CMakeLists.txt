@@ -58,6 +58,14 @@ target_include_directories(threefold_cycle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(threefold_cycle PUBLIC SC_CPLUSPLUS=201703L)
 target_link_libraries(threefold_cycle PUBLIC threefold_model PkgConfig::SYSTEMC fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE threefold_warnings)
+# AddressSanitizer builds: every executable that runs SystemC gets the corrected coroutine
+# annotations (cycle/systemc_asan_fibers.cpp). They must be objects of the executable itself to
+# come before libasan's definitions in symbol lookup, so they travel as objects, not a library.
+if(THREEFOLD_SANITIZE MATCHES "address")
+  add_library(threefold_systemc_asan_fibers OBJECT cycle/systemc_asan_fibers.cpp)
+  target_link_libraries(threefold_systemc_asan_fibers PRIVATE threefold_warnings)
+  target_link_libraries(threefold_cycle INTERFACE $<TARGET_OBJECTS:threefold_systemc_asan_fibers>)
+endif()
 
 # ---- begin: threefold_runtime: the channel runtime of the golden and ir builds --------------
 # Native kernel code calls tf_rt_channel (extern "C") for every channel operation; kernels run as

@@ -231,6 +231,13 @@ check_golden(info_short_stream 0 info tests/data/cli/short_stream.txt)
 check_golden(info_times_in_seconds 0 info tests/data/cli/times_in_seconds.txt)
 check_golden(eval_spans_differ 0 eval tests/data/cli/eval_disparities_whole.csv
              tests/data/cli/eval_truth_first_half.txt --sensor 32x8)
+# Commands that load a whole recording (verify, depths, eval's truth) warn of rounded times too.
+check_golden(verify_times_in_seconds 0 verify --design simple --targets golden
+             tests/data/cli/stereo_in_seconds.txt --sensor 16x8)
+check_golden(eval_truth_in_seconds 0 eval tests/data/cli/eval_disparities_whole.csv
+             tests/data/cli/eval_truth_in_seconds.txt --sensor 32x8)
+# d = 0 in 100 of 120 events: what an empty right window gives (sparse, or cameras swapped).
+check_golden(eval_zero_disparity_dominates 0 eval tests/data/cli/eval_mostly_zero_disparity.csv)
 cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin
   run --design software ${one_camera} -o ${cli_out}/one_camera)
 check_golden(run_same_file_twice 1 run --design channels --target golden ${one_camera} ${one_camera})

@@ -106,17 +106,20 @@ std::string format_rate(double events_per_s) {
   return fmt::format("{:.0f} ev/s", events_per_s);
 }
 
-void report_bad_records(const EventReader& reader) {
-  if (const uint64_t rounded = reader.rounded_time_events())
+void report_reading(const ReadSummary& read) {
+  if (read.rounded_time_events)
     fmt::print(stderr,
                "{}: warning: {} timestamps had fractions of a microsecond and were rounded (the "
                "first on {}): if the file's times are in seconds or milliseconds, give "
                "--time-unit s or ms\n",
-               reader.path().string(), with_commas(rounded), reader.first_rounded_time());
-  const auto& log = reader.bad_records();
-  if (log.total() == 0) return;
-  fmt::print(stderr, "{}: skipped {} bad records:\n{}", reader.path().string(),
-             with_commas(log.total()), log.summary());
+               read.path.string(), with_commas(read.rounded_time_events), read.first_rounded_time);
+  if (read.bad_records.total() == 0) return;
+  fmt::print(stderr, "{}: skipped {} bad records:\n{}", read.path.string(),
+             with_commas(read.bad_records.total()), read.bad_records.summary());
+}
+
+void report_reading(const std::vector<ReadSummary>& reads) {
+  for (const ReadSummary& read : reads) report_reading(read);
 }
 
 }  // namespace threefold::cli

@@ -44,8 +44,9 @@ class CreatedFiles {
   std::vector<std::filesystem::path> paths_;
 };
 
-// Prints to stderr what a reader had to change or skip: times rounded to whole microseconds (a
-// likely wrong --time-unit), skipped records.
-void report_bad_records(const EventReader& reader);
+// Prints to stderr what reading a file had to change or skip: times rounded to whole
+// microseconds (a likely wrong --time-unit), skipped records.
+void report_reading(const ReadSummary& read);
+void report_reading(const std::vector<ReadSummary>& reads);
 
 }  // namespace threefold::cli

@@ -87,10 +87,10 @@ void run_convert(const ConvertArgs& args) {
   };
   if (stereo) {
     while (stereo->read(chunk)) emit(chunk);
-    for (const EventReader* reader : stereo->readers()) report_bad_records(*reader);
+    for (const EventReader* reader : stereo->readers()) report_reading(reader->summary());
   } else {
     while (mono->read(chunk)) emit(chunk);
-    report_bad_records(*mono);
+    report_reading(mono->summary());
   }
   writer->finish();
   created.commit();

@@ -97,6 +97,7 @@ void run_depths(DepthsArgs& args) {
   warn_unused_design_defines(args.spec.config.extra_defines);
   check_distinct_cameras(args.inputs);
   auto recording = load_stereo_recording(args.inputs, args.read);
+  report_reading(recording.reads);
   check_both_cameras(recording, args.inputs, args.read);
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   if (args.limit_events > 0 && recording.events.size() > args.limit_events)

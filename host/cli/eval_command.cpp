@@ -6,6 +6,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/zero_disparity_hint.hpp"
 #include "stereo/disparity_io.hpp"
 #include "stereo/evaluation.hpp"
 
@@ -36,6 +37,8 @@ void run_eval(const EvalArgs& args) {
   const auto events = read_disparity_events(args.output);
   const EvaluationResult r =
       args.truth.empty() ? evaluate(events) : evaluate(events, args.truth, args.read);
+  if (!args.truth.empty()) report_reading(r.truth_read);
+  warn_if_zero_disparity_dominates(r.histogram);
   const auto peaks = r.largest_peaks(args.peaks);
   if (args.json) {
     nlohmann::json j{{"disparity_events", r.disparity_events},

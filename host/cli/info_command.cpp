@@ -144,7 +144,7 @@ void run_info(const InfoArgs& args) {
 
   auto finish = [&](FileReport& report, const std::vector<const EventReader*>& readers) {
     for (const EventReader* reader : readers) {
-      report_bad_records(*reader);
+      report_reading(reader->summary());
       report.skipped += reader->bad_records().total();
       report.held_time_events += reader->held_time_events();
       report.trigger_words += reader->trigger_words();

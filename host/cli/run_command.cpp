@@ -10,6 +10,7 @@
 #include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
+#include "cli/zero_disparity_hint.hpp"
 #include "designs/design_runner.hpp"
 #include "io/stereo_source.hpp"
 #include "stereo/disparity_io.hpp"
@@ -103,9 +104,11 @@ class StreamedOutput {
     created_.add(base_ + ".csv");
   }
   void write(std::span<const DisparityEvent> events) {
+    counts_.add(events);
     if (writer_) writer_->write(events);
   }
   void finish() {
+    warn_if_zero_disparity_dominates(counts_.per_disparity());
     if (!writer_) return;
     writer_->close();
     created_.commit();
@@ -116,6 +119,7 @@ class StreamedOutput {
   std::string base_;
   std::optional<DisparityWriter> writer_;
   CreatedFiles created_;
+  DisparityCounts counts_;
 };
 
 // The software reference streams: chunks in, disparity events written as they come, so a stream
@@ -134,7 +138,7 @@ void run_software_streamed(RunArgs& args) {
   progress.clear();
   check_both_cameras(r.counts.input_per_camera, args.inputs, args.read);
   output.finish();
-  for (const EventReader* reader : source.readers()) report_bad_records(*reader);
+  for (const EventReader* reader : source.readers()) report_reading(reader->summary());
   print_design_line(args, "");
   fmt::print(
       "  ran as             software reference on the CPU, streamed in chunks of {} events\n",
@@ -199,7 +203,7 @@ void run(RunArgs& args) {
   progress.clear();
   const DesignRun& r = outcome.run;
   output.finish();
-  for (const EventReader* reader : source.readers()) report_bad_records(*reader);
+  for (const EventReader* reader : source.readers()) report_reading(reader->summary());
   print_design_line(args, args.target);
   fmt::print("  ran as             {}\n", outcome.execution_mode);
   fmt::print("  input events       {} (left {}, right {})\n", with_commas(r.counts.input_events),

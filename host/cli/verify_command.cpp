@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -125,6 +126,7 @@ void run_verify(VerifyArgs& args) {
   warn_unused_design_defines(args.spec.config.extra_defines);
   check_distinct_cameras(args.inputs);
   const auto recording = load_stereo_recording(args.inputs, args.read);
+  report_reading(recording.reads);
   check_both_cameras(recording, args.inputs, args.read);
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   std::vector<std::string> designs;
@@ -229,9 +231,13 @@ void run_verify(VerifyArgs& args) {
                                           : nlohmann::json(nullptr)}});
   }
   const std::optional<bool> paper_order = print_paper_comparison(rows);
-  fmt::print("builds:\n");
-  for (const Row& row : rows)
-    if (row.target != "golden") fmt::print("  {:<10} {:<7} {}\n", row.design, row.target, row.mode);
+  // How each non-golden build ran (golden has one way only).
+  bool builds_heading = false;
+  for (const Row& row : rows) {
+    if (row.target == "golden") continue;
+    if (!std::exchange(builds_heading, true)) fmt::print("builds:\n");
+    fmt::print("  {:<10} {:<7} {}\n", row.design, row.target, row.mode);
+  }
   if (!args.json.empty()) {
     std::ofstream(args.json) << json.dump(2) << "\n";
     fmt::print("wrote {}\n", args.json.string());

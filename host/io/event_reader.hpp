@@ -9,6 +9,7 @@
 #include "io/event.hpp"
 #include "io/percent_header.hpp"
 #include "io/read_options.hpp"
+#include "io/read_summary.hpp"
 #include "io/stream_error.hpp"
 #include "io/stream_format.hpp"
 
@@ -44,6 +45,9 @@ class EventReader {
   // seconds read as microseconds shows here. The first one as "line N: 'text'".
   uint64_t rounded_time_events() const { return rounded_time_events_; }
   const std::string& first_rounded_time() const { return first_rounded_time_; }
+  ReadSummary summary() const {
+    return {path(), bad_records_, rounded_time_events_, first_rounded_time_};
+  }
 
  protected:
   EventReader(ByteSource source, ReadOptions options)

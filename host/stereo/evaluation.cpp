@@ -94,6 +94,7 @@ EvaluationResult evaluate(std::span<const DisparityEvent> events,
       truth[{e.t_us, uint32_t{e.x} | uint32_t{e.y} << 16}] = chunk.ground_truth[i];
     }
   }
+  r.truth_read = source.readers().front()->summary();
   for (const DisparityEvent& e : events) {
     const bool in_truth_span = e.t_us >= r.truth_span_us[0] && e.t_us <= r.truth_span_us[1];
     r.disparity_events_in_truth_span += in_truth_span;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/read_options.hpp"
+#include "io/read_summary.hpp"
 #include "stereo/stereo_params.hpp"
 
 namespace threefold {
@@ -29,6 +30,7 @@ struct EvaluationResult {
   uint64_t left_events_in_output_span = 0;
   uint64_t disparity_events_in_truth_span = 0;
   uint64_t without_truth_outside_truth_span = 0;  // of without_truth
+  ReadSummary truth_read;                         // what reading the truth file skipped
 
   double match_rate() const { return evaluated ? double(within_one) / double(evaluated) : 0; }
   double mean_abs_error() const { return evaluated ? abs_error_sum / double(evaluated) : 0; }

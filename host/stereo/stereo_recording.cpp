@@ -48,8 +48,7 @@ StereoRecording load_stereo_recording(const std::vector<std::filesystem::path>& 
     }
     recording.events.insert(recording.events.end(), chunk.events.begin(), chunk.events.end());
   }
-  for (const EventReader* reader : source.readers())
-    recording.bad_records.push_back(reader->bad_records());
+  for (const EventReader* reader : source.readers()) recording.reads.push_back(reader->summary());
   const SensorSize size = choose_size(options, source, [&] { return std::pair{max_x, max_y}; });
   recording.width = size.width;
   recording.height = size.height;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/read_options.hpp"
+#include "io/read_summary.hpp"
 #include "io/stream_error.hpp"
 #include "stereo/stereo_params.hpp"
 
@@ -18,8 +19,8 @@ struct SensorSize {
 struct StereoRecording {
   std::vector<Event> events;
   int width = 0, height = 0;
-  std::string size_source;                // "option", "header" or "coordinate range"
-  std::vector<BadRecordLog> bad_records;  // one per file read
+  std::string size_source;         // "option", "header" or "coordinate range"
+  std::vector<ReadSummary> reads;  // one per file read
   SensorSize sensor_size() const { return {width, height, size_source}; }
 };
 

@@ -67,6 +67,7 @@ int run(Args& args) {
   if (args.options.waves.has_parent_path())
     std::filesystem::create_directories(args.options.waves.parent_path());
   auto recording = load_stereo_recording(args.inputs, args.read);
+  cli::report_reading(recording.reads);
   cli::adopt_sensor_size(recording.sensor_size(), args.options.config.params);
   // The co-simulation first: its RTL module must exist before SystemC's first sc_start.
   const CosimResult cosim = run_level_producer_cosim(recording.events, args.options);
