@@ -45,6 +45,12 @@ target_include_directories(threefold_stereo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} $
 target_link_libraries(threefold_stereo PUBLIC threefold_io PRIVATE threefold_warnings)
 target_compile_options(threefold_stereo PRIVATE -O3)
 
+# Pictures of results: disparity frames as PNG (libpng).
+add_library(threefold_render STATIC render/rgb_image.cpp render/disparity_colours.cpp
+            render/legend.cpp render/disparity_frames.cpp)
+target_include_directories(threefold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_render PUBLIC threefold_stereo PNG::PNG fmt::fmt PRIVATE threefold_warnings)
+
 # The stereo scene simulator.
 add_library(threefold_sim STATIC sim/scene.cpp sim/event_simulator.cpp)
 target_include_directories(threefold_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -58,13 +64,14 @@ add_executable(threefold
   cli/devices_command.cpp
   cli/estimate_command.cpp
   cli/eval_command.cpp
+  cli/render_command.cpp
   cli/verify_command.cpp
   cli/info_command.cpp
   cli/run_command.cpp
   cli/sim_command.cpp
   cli/testbench_commands.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_runner
+target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_render threefold_runner
                                         threefold_model CLI11::CLI11 nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -19,6 +19,9 @@ echo
 echo "== accuracy against the simulator's ground truth: threefold eval"
 "$tf" eval "$out/software.bin" "$scene/truth.txt"
 echo
+echo "== the disparity map over time, as PNG frames of 50 ms: threefold render"
+"$tf" render "$out/software.bin" --every 50ms -o "$out/frames"
+echo
 echo "== the seed's kernel designs on three builds of the same kernel files (golden C++, PoCL, cycle model)"
 "$tf" verify --design all --targets golden,pocl,model --truth "$scene/truth.txt" \
   --json "$out/verify.json" "$scene/left.dat" "$scene/right.dat"

@@ -42,6 +42,10 @@ threefold_gtest(stereo_tests AREA stereo LABEL unit
           unit/stereo/streamed_reference_test.cpp
   LIBS threefold_stereo threefold_sim threefold_test_support)
 
+threefold_gtest(render_tests AREA render LABEL unit
+  SOURCES unit/render/render_test.cpp
+  LIBS threefold_render)
+
 # The seed designs' streamed input (bounded memory).
 threefold_gtest(designs_tests AREA designs LABEL unit
   SOURCES unit/designs/event_packets_test.cpp unit/designs/golden_library_test.cpp
@@ -202,6 +206,7 @@ endforeach()
 function(check_golden name status)
   add_test(NAME cli/${name}
            COMMAND ${CMAKE_COMMAND} -DEXPECT=${status} -DDIR=${CMAKE_SOURCE_DIR}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
                    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.txt
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
                    -- $<TARGET_FILE:threefold> ${ARGN})
@@ -238,6 +243,18 @@ check_golden(eval_truth_in_seconds 0 eval tests/data/cli/eval_disparities_whole.
              tests/data/cli/eval_truth_in_seconds.txt --sensor 32x8)
 # d = 0 in 100 of 120 events: what an empty right window gives (sparse, or cameras swapped).
 check_golden(eval_zero_disparity_dominates 0 eval tests/data/cli/eval_mostly_zero_disparity.csv)
+# threefold render: frames of 500 us over the 1.9 ms of the file, their index, and the sensor
+# size guessed from a CSV's coordinates (it has no header); an output folder that cannot be made
+# is an error before anything is read.
+check_golden(render_csv_frames 0 render tests/data/cli/eval_disparities_whole.csv --every 500us
+             -o ${cli_out}/render_frames)
+check_golden(render_unwritable_folder 1 render tests/data/cli/eval_disparities_whole.csv
+             -o /proc/threefold_cannot_write_here)
+cli_absent(render_too_many_frames_leaves_no_index 2 ${cli_out}/render_too_many/frames.csv render
+           tests/data/cli/eval_disparities_whole.csv --every 1us --max-frames 100
+           -o ${cli_out}/render_too_many)
+check_golden(render_too_many_frames 2 render tests/data/cli/eval_disparities_whole.csv --every 1us
+             --max-frames 100 -o ${cli_out}/render_too_many)
 cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin
   run --design software ${one_camera} -o ${cli_out}/one_camera)
 check_golden(run_same_file_twice 1 run --design channels --target golden ${one_camera} ${one_camera})

@@ -1,5 +1,7 @@
 #include "cli/cli_support.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -104,6 +106,17 @@ std::string format_rate(double events_per_s) {
   if (events_per_s >= 1e6) return fmt::format("{:.2f} Mev/s", events_per_s / 1e6);
   if (events_per_s >= 1e3) return fmt::format("{:.1f} kev/s", events_per_s / 1e3);
   return fmt::format("{:.0f} ev/s", events_per_s);
+}
+
+int64_t parse_duration_us(const std::string& text, const char* option) {
+  double value = 0;
+  char unit[8] = {0};
+  if (std::sscanf(text.c_str(), "%lf%7s", &value, unit) < 1 || !(value > 0))
+    throw CLI::ValidationError(option, "expected a duration such as 1ms, 500us, 0.01s");
+  const std::string u = unit;
+  const double scale = u == "s" ? 1e6 : u == "ms" ? 1e3 : (u == "us" || u.empty()) ? 1.0 : -1;
+  if (scale < 0) throw CLI::ValidationError(option, "unit must be s, ms or us");
+  return std::max<int64_t>(1, static_cast<int64_t>(value * scale));
 }
 
 void report_reading(const ReadSummary& read) {

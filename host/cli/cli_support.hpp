@@ -44,6 +44,10 @@ class CreatedFiles {
   std::vector<std::filesystem::path> paths_;
 };
 
+// "10ms", "500us", "0.01s" (a bare number is microseconds) as whole microseconds, at least 1;
+// CLI::ValidationError naming `option` otherwise.
+int64_t parse_duration_us(const std::string& text, const char* option);
+
 // Prints to stderr what reading a file had to change or skip: times rounded to whole
 // microseconds (a likely wrong --time-unit), skipped records.
 void report_reading(const ReadSummary& read);

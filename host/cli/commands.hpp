@@ -14,6 +14,7 @@ void add_convert_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);

@@ -246,19 +246,7 @@ void add_info_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   cmd->add_option_function<std::string>(
          "--rate",
-         [args](const std::string& text) {
-           double value = 0;
-           char unit[8] = {0};
-           if (std::sscanf(text.c_str(), "%lf%7s", &value, unit) < 1 || value <= 0)
-             throw CLI::ValidationError("--rate", "expected a bin width such as 1ms, 500us, 0.01s");
-           const std::string u = unit;
-           const double scale = u == "s"                   ? 1e6
-                                : u == "ms"                ? 1e3
-                                : (u == "us" || u.empty()) ? 1.0
-                                                           : -1;
-           if (scale < 0) throw CLI::ValidationError("--rate", "unit must be s, ms or us");
-           args->rate_bin_us = std::max<int64_t>(1, static_cast<int64_t>(value * scale));
-         },
+         [args](const std::string& text) { args->rate_bin_us = parse_duration_us(text, "--rate"); },
          "Show the event rate over time in bins of this width (e.g. 1ms)")
       ->type_name("WIDTH");
   cmd->add_option("--rate-csv", args->rate_csv,

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   threefold::cli::add_sim_command(app);
   threefold::cli::add_run_command(app);
   threefold::cli::add_eval_command(app);
+  threefold::cli::add_render_command(app);
   threefold::cli::add_verify_command(app);
   threefold::cli::add_devices_command(app);
   threefold::cli::add_estimate_command(app);

@@ -113,6 +113,16 @@ void write_disparity_csv(const std::filesystem::path& path,
   writer.close();
 }
 
+std::optional<std::pair<int, int>> disparity_file_sensor_size(const std::filesystem::path& path) {
+  ByteSource source(path);
+  const auto head = source.peek(magic.size());
+  const std::string_view start(reinterpret_cast<const char*>(head.data()), head.size());
+  if (start.substr(0, magic.size()) != magic) return std::nullopt;
+  const PercentHeader header = read_percent_header(source);
+  if (!header.width || !header.height) return std::nullopt;
+  return std::pair{*header.width, *header.height};
+}
+
 std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& path) {
   ByteSource source(path);
   std::vector<DisparityEvent> events;

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "stereo/stereo_params.hpp"
@@ -36,5 +38,7 @@ void write_disparity_binary(const std::filesystem::path& path,
 void write_disparity_csv(const std::filesystem::path& path, std::span<const DisparityEvent> events);
 // Reads either format (sniffed); throws StreamError naming the byte or line on bad input.
 std::vector<DisparityEvent> read_disparity_events(const std::filesystem::path& path);
+// The sensor size in a binary file's header; nothing for CSV, which has none.
+std::optional<std::pair<int, int>> disparity_file_sensor_size(const std::filesystem::path& path);
 
 }  // namespace threefold

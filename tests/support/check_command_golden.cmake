@@ -25,7 +25,11 @@ list(POP_FRONT command program)
 get_filename_component(program "${program}" NAME)
 string(REPLACE ";" " " shown "${program} ${command}")
 set(actual "$ ${shown}\n${out}${err}exit status ${status}\n")
-# Paths under the working folder (the source tree) print relative to it, as on any machine.
+# Paths under the build folder print as BUILD/..., and under the working folder (the source
+# tree) relative to it, as on any machine and in any build folder.
+if(BUILD_DIR)
+  string(REPLACE "${BUILD_DIR}/" "BUILD/" actual "${actual}")
+endif()
 get_filename_component(absolute_dir "${DIR}" ABSOLUTE)
 string(REPLACE "${absolute_dir}/" "" actual "${actual}")
 if(NOT GOLDEN)
