@@ -2,14 +2,13 @@
 // deadlock in the cycle model, and the smallest that reaches 99% of the unbounded throughput.
 #include <fmt/format.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cycle/depth_search.hpp"
 #include "file/testbench_file.hpp"
@@ -58,24 +57,26 @@ void print_depths(const std::vector<model::ChannelDepths>& found, const DepthsAr
   }
 }
 
-void show_trial(const std::map<std::string, int>& depths, int& trial_number) {
+// The search's length depends on where each channel's answer lies, so no total: what is done,
+// at what rate, and the depths being tried.
+void show_trial(const std::map<std::string, int>& depths, ProgressLine& progress,
+                uint64_t& trials) {
   std::string shown;
-  for (const auto& [name, depth] : depths) shown += fmt::format(" {}={}", name, depth);
-  fmt::print(stderr, "trial {}:{}        \r", ++trial_number, shown);
+  for (const auto& [name, depth] : depths)
+    shown += fmt::format("{}{}={}", shown.empty() ? "" : " ", name, depth);
+  progress.update(trials++, shown);
 }
 
 void run_testbench_depths(DepthsArgs& args) {
   testbench::Testbench tb = testbench::read_testbench(args.testbench);
   const model::SdkModule parsed = model::compile_sdk_source(tb.source());
   testbench::check_against_program(tb, parsed.program);
-  const bool progress = isatty(STDERR_FILENO);
-  int trial_number = 0;
-  const auto found =
-      testbench::search_testbench_depths(tb, parsed.program, args.max_depth, args.fraction,
-                                         [&](const std::map<std::string, int>& depths) {
-                                           if (progress) show_trial(depths, trial_number);
-                                         });
-  if (progress) fmt::print(stderr, "{:60}\r", "");
+  ProgressLine progress("model runs");
+  uint64_t trials = 0;
+  const auto found = testbench::search_testbench_depths(
+      tb, parsed.program, args.max_depth, args.fraction,
+      [&](const std::map<std::string, int>& depths) { show_trial(depths, progress, trials); });
+  progress.clear();
   fmt::print("threefold depths: testbench {}, {} channel{}\n", args.testbench.filename().string(),
              found.declared.size(), found.declared.size() == 1 ? "" : "s");
   if (found.declared_cycles)
@@ -117,12 +118,12 @@ void run_depths(DepthsArgs& args) {
   }
   fmt::print("  as declared: {} cycles ({:.3f} ms modelled)\n", declared.timing->total_cycles,
              declared.timing->modelled_s() * 1e3);
-  const bool progress = isatty(STDERR_FILENO);
-  int trial_number = 0;
+  ProgressLine progress("model runs");
+  uint64_t trials = 0;
   const model::DepthTrial trial = [&](const std::map<std::string, int>& trial_depths) {
     RunSpec spec = args.spec;
     spec.model.depths = trial_depths;
-    if (progress) show_trial(trial_depths, trial_number);
+    show_trial(trial_depths, progress, trials);
     try {
       return std::optional<uint64_t>(run_design(spec, recording.events).timing->total_cycles);
     } catch (const model::DeadlockError&) {
@@ -130,7 +131,7 @@ void run_depths(DepthsArgs& args) {
     }
   };
   const auto found = model::search_depths(trial, depths, args.max_depth, args.fraction);
-  if (progress) fmt::print(stderr, "{:60}\r", "");
+  progress.clear();
   print_depths(found, args);
 }
 

@@ -15,6 +15,15 @@ ProgressLine::ProgressLine(std::string unit, uint64_t total)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
+void ProgressLine::update(uint64_t done, const std::string& doing) {
+  if (!on_terminal_) return;
+  if (doing != doing_) {
+    doing_ = doing;
+    last_ = {};  // show the new step at once
+  }
+  update(done);
+}
+
 void ProgressLine::update(uint64_t done) {
   if (!on_terminal_) return;
   const auto now = std::chrono::steady_clock::now();
@@ -29,7 +38,10 @@ void ProgressLine::update(uint64_t done) {
     if (rate > 0 && done < total_)
       line += fmt::format(", {:.0f} s left", double(total_ - done) / rate);
   }
-  line += fmt::format(", {} {}/s", with_commas(uint64_t(rate)), unit_);
+  line += rate >= 10 ? fmt::format(", {} {}/s", with_commas(uint64_t(rate)), unit_)
+                     : fmt::format(", {:.2f} {}/s", rate, unit_);
+  if (!doing_.empty()) line += ": " + doing_;
+  if (line.size() > 78) line.resize(78);
   fmt::print(stderr, "\r{:<78}", line);
   shown_ = true;
 }

@@ -13,6 +13,8 @@ class ProgressLine {
   explicit ProgressLine(std::string unit, uint64_t total = 0);
   ~ProgressLine() { clear(); }
   void update(uint64_t done);
+  // With what is being done now ("channels on model"): shown at once when it changes.
+  void update(uint64_t done, const std::string& doing);
   void clear();
 
  private:
@@ -20,6 +22,7 @@ class ProgressLine {
   uint64_t total_;
   bool on_terminal_;
   bool shown_ = false;
+  std::string doing_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

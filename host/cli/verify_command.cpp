@@ -1,7 +1,6 @@
 // threefold verify: every build of a design on the same streams; bit-identical or not, and where.
 #include <fmt/format.h>
 
-#include <unistd.h>
 #include <filesystem>
 
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "estimator/cost_model.hpp"
@@ -153,7 +153,7 @@ void run_verify(VerifyArgs& args) {
 
   std::vector<Row> rows;
   bool all_identical = true;
-  const bool show_progress = isatty(STDERR_FILENO);
+  ProgressLine progress("runs", designs.size() * targets.size());
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
     const size_t first = rows.size();
@@ -161,7 +161,7 @@ void run_verify(VerifyArgs& args) {
       RunSpec spec = args.spec;
       spec.design = design;
       spec.target = target;
-      if (show_progress) fmt::print(stderr, "running {} on {}...\r", design, target_name(target));
+      progress.update(rows.size(), fmt::format("{} on {}", design, target_name(target)));
       RunOutcome outcome = run_design(spec, recording.events);
       Row row{
           design, std::string(target_name(target)), outcome.execution_mode, std::move(outcome.run),
@@ -179,7 +179,7 @@ void run_verify(VerifyArgs& args) {
       rows.push_back(std::move(row));
     }
   }
-  if (show_progress) fmt::print(stderr, "{:40}\r", "");
+  progress.clear();
 
   const auto& p = args.spec.config.params;
   fmt::print("threefold verify: {} input events ({}x{}, deadline {} us, B = {}, D = {})\n",
