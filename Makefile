@@ -46,11 +46,13 @@ SANITIZER_ENV = ASAN_OPTIONS=halt_on_error=1:exitcode=86:detect_leaks=1:abort_on
 SANITIZE_CMAKE_FLAGS = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1"
 
+# SANITIZE_EXCLUDE_LABELS: a ctest label regex to leave out (CI: "slow|heavy", see .ci/run).
 test-sanitize: setup
 	@cmake -S . -B $(SANITIZE_DIR) -G Ninja $(SANITIZE_CMAKE_FLAGS) -DTHREEFOLD_SANITIZE=address,undefined \
 	  > $(SANITIZE_DIR).configure.log 2>&1 || (cat $(SANITIZE_DIR).configure.log; exit 1)
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
+	@$(SANITIZER_ENV) ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) \
+	  $(if $(SANITIZE_EXCLUDE_LABELS),-LE '$(SANITIZE_EXCLUDE_LABELS)')
 
 # ThreadSanitizer over the concurrent parts: the thread runtime (golden and ir builds' channels,
 # its unit tests and every testbench on golden and ir), the PoCL rings and their host threads

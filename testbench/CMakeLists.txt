@@ -19,7 +19,7 @@ target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file
 # build bit-identical (3 on a difference); on the bundled scene --expect-paper-order also needs
 # the model's display rates in the paper's order (simple < combined < channels; exit 6).
 function(threefold_testbench name)
-  cmake_parse_arguments(T "" "TIMEOUT;LABELS" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;ARGS" ${ARGN})
   add_test(NAME testbench/${name}
            COMMAND threefold verify --design all --targets golden,pocl,model ${T_ARGS})
   set_tests_properties(testbench/${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
@@ -28,7 +28,9 @@ endfunction()
 
 threefold_testbench(three_way_nstlogo TIMEOUT 300 LABELS "model"
   ARGS --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
-threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model"
+# Label heavy: a whole recording on several builds, minutes each under the sanitizers. CI's
+# sanitizer pass leaves heavy and slow out; make test-sanitize runs everything.
+threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model;heavy"
   ARGS ${THREEFOLD_STREAMS_DIR}/moving_persons.stereo.txt)
 threefold_testbench(three_way_bundled_scene TIMEOUT 1200 LABELS "model;slow"
   ARGS --expect-paper-order ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
@@ -85,6 +87,7 @@ function(threefold_cosim_test name)
                    -- $<TARGET_FILE:threefold-cosim> ${T_ARGS})
   set_tests_properties(cosim/${name} PROPERTIES LABELS cosim TIMEOUT ${T_TIMEOUT})
 endfunction()
+# The bundled scene's co-simulations are heavy (see three_way_moving_persons).
 
 threefold_cosim_test(level_producer_nstlogo TIMEOUT 120 STATUS 0
   ARGS --no-model --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
@@ -93,6 +96,9 @@ threefold_cosim_test(level_producer_bundled_scene TIMEOUT 300 STATUS 0
 # At the II the estimator gives the kernel's loop, the RTL's cycles must match the model's.
 threefold_cosim_test(level_producer_cycles_match_the_model_at_the_kernels_ii TIMEOUT 300 STATUS 0
   ARGS --rtl-ii 4 ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
+set_property(TEST cosim/level_producer_bundled_scene
+                  cosim/level_producer_cycles_match_the_model_at_the_kernels_ii
+             APPEND PROPERTY LABELS heavy)
 # On nstlogo the RTL's cycles are 0.938 of the model's: within 10%, beyond a 1% tolerance,
 # which exits 4.
 threefold_cosim_test(level_producer_cycles_beyond_tolerance TIMEOUT 300 STATUS 4
