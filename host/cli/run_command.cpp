@@ -107,12 +107,15 @@ class StreamedOutput {
     counts_.add(events);
     if (writer_) writer_->write(events);
   }
-  void finish() {
-    warn_if_zero_disparity_dominates(counts_.per_disparity());
-    if (!writer_) return;
-    writer_->close();
-    created_.commit();
-    fmt::print("wrote {}.bin and {}.csv\n", base_, base_);
+  // Returns whether d = 0 dominated the disparities (and was warned about).
+  bool finish() {
+    const bool zero_dominated = warn_if_zero_disparity_dominates(counts_.per_disparity());
+    if (writer_) {
+      writer_->close();
+      created_.commit();
+      fmt::print("wrote {}.bin and {}.csv\n", base_, base_);
+    }
+    return zero_dominated;
   }
 
  private:
@@ -202,7 +205,13 @@ void run(RunArgs& args) {
   const RunOutcome outcome = run_design_streamed(args.spec, packets, window, outputs);
   progress.clear();
   const DesignRun& r = outcome.run;
-  output.finish();
+  if (output.finish() && args.spec.design == "simple")
+    fmt::print(stderr,
+               "  the simple design aggregates a packet of each camera in turn (--packet-events "
+               "{}), so a packet's left events meet the right frame as it stood before that "
+               "packet; on a sparse recording that frame is stale and most windows are empty. A "
+               "smaller --packet-events, or a canonical-order design, avoids it\n",
+               args.spec.config.packet_events);
   for (const EventReader* reader : source.readers()) report_reading(reader->summary());
   print_design_line(args, args.target);
   fmt::print("  ran as             {}\n", outcome.execution_mode);

@@ -22,6 +22,7 @@ class DisparityCounts {
 // Prints a warning to stderr when d = 0 holds more than twice the events of any other
 // disparity (and there are enough events to say so): a sparse recording, or LEFT and RIGHT given
 // the wrong way round.
-void warn_if_zero_disparity_dominates(std::span<const uint64_t> events_per_disparity);
+// Returns whether it warned.
+bool warn_if_zero_disparity_dominates(std::span<const uint64_t> events_per_disparity);
 
 }  // namespace threefold::cli
