@@ -114,6 +114,7 @@ add_library(threefold_runner STATIC
   model_ir/ir_backend.cpp
   model_cycle/model_backend.cpp
   model_cycle/timing_report.cpp
+  model_cycle/throughput_timeline.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle
                       PRIVATE threefold_warnings)

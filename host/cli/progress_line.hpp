@@ -13,6 +13,7 @@ class ProgressLine {
   explicit ProgressLine(std::string unit, uint64_t total = 0);
   ~ProgressLine() { clear(); }
   void update(uint64_t done);
+  void set_total(uint64_t total) { total_ = total; }
   // With what is being done now ("channels on model"): shown at once when it changes.
   void update(uint64_t done, const std::string& doing);
   void clear();

@@ -129,7 +129,9 @@ void add_model_options(CLI::App& command, model::ModelOptions& model) {
                      "beside it");
   command
       .add_option("--timeline-bin-us", model.timeline_bin_us,
-                  "Cycle model: width of the throughput timeline's bins in modelled us")
+                  "Cycle model: width of the throughput timeline's bins in modelled us (doubled "
+                  "as often as a long run needs to keep at most 16,384 bins, so that the timeline "
+                  "stays in bounded memory)")
       ->default_val(model.timeline_bin_us)
       ->check(CLI::PositiveNumber);
 }

@@ -12,6 +12,7 @@
 #include "cycle/board_profile.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "cycle/latency_histogram.hpp"
+#include "model_cycle/throughput_timeline.hpp"
 #include "native/native_module.hpp"
 #include "stereo/stereo_config.h"
 #include "support/run_process.hpp"
@@ -108,12 +109,12 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
   void spend_cycles(uint64_t cycles, const std::string& what) override { charge(cycles, what); }
   void input_arrived(uint64_t events) override {
     last_input_cycle_ = sim_.now_cycles();
-    timeline_[bin_of(last_input_cycle_)].first += events;
+    timeline_.add_input(us_of(last_input_cycle_), events);
     sim_.wave_counter("host.input_events", input_seen_ += events);
   }
   void output_produced(uint64_t origin_cycle, uint64_t at_cycle) override {
     latencies_.add(at_cycle - origin_cycle);
-    ++timeline_[bin_of(at_cycle)].second;
+    timeline_.add_disparity(us_of(at_cycle));
     sim_.wave_counter("host.disparity_events", ++disparities_);
   }
   void device_events_received(uint64_t events) override { device_events_ += events; }
@@ -142,14 +143,8 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
       r.latency_p99_cycles = latencies_.quantile_cycles(0.99);
       r.latency_max_cycles = latencies_.max_cycles();
     }
-    r.timeline_bin_us = options_.timeline_bin_us;
-    const uint64_t bins = timeline_.empty() ? 0 : timeline_.rbegin()->first + 1;
-    for (uint64_t bin = 0; bin < bins; ++bin) {
-      const auto found = timeline_.find(bin);
-      r.timeline.push_back({double(bin) * options_.timeline_bin_us,
-                            found == timeline_.end() ? 0 : found->second.first,
-                            found == timeline_.end() ? 0 : found->second.second});
-    }
+    r.timeline_bin_us = timeline_.bin_us();
+    r.timeline = timeline_.bins();
     r.warnings = warnings_;
     return r;
   }
@@ -207,9 +202,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
     host_cycles_[what] += cycles;
   }
 
-  uint64_t bin_of(uint64_t cycle) const {
-    return uint64_t(double(cycle) / sim_.clock_mhz() / options_.timeline_bin_us);
-  }
+  double us_of(uint64_t cycle) const { return double(cycle) / sim_.clock_mhz(); }
 
   // A host pipe as the kernels see it: a tf_channel {depth}, its address naming the FIFO.
   struct Pipe {
@@ -234,7 +227,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
   uint64_t busy_since_cycle_ = 0, last_input_cycle_ = 0;
   uint64_t kernel_active_cycles_ = 0, device_events_ = 0, disparities_ = 0, input_seen_ = 0;
   LatencyHistogram latencies_;
-  std::map<uint64_t, std::pair<uint64_t, uint64_t>> timeline_;
+  ThroughputTimeline timeline_{options_.timeline_bin_us};
   std::vector<std::string> warnings_;
 };
 

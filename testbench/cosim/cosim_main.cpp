@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/cli_support.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/stereo_options.hpp"
 #include "cosim/cosim_verdict.hpp"
 #include "cosim/level_producer_cosim.hpp"
@@ -70,7 +71,13 @@ int run(Args& args) {
   cli::report_reading(recording.reads);
   cli::adopt_sensor_size(recording.sensor_size(), args.options.config.params);
   // The co-simulation first: its RTL module must exist before SystemC's first sc_start.
+  cli::ProgressLine progress("packets");
+  args.options.packet_done = [&](uint64_t done, uint64_t total) {
+    progress.set_total(total);
+    progress.update(done);
+  };
   const CosimResult cosim = run_level_producer_cosim(recording.events, args.options);
+  progress.clear();
 
   RunSpec spec;
   spec.design = "channels";

@@ -211,6 +211,7 @@ CosimResult run_with(std::span<const Event> events, const CosimOptions& options,
       adapter.run_invocation();
       sim.wait_kernels();
       ++result.packets;
+      if (options.packet_done) options.packet_done(result.packets, packets);
     }
   });
   if (trace) {

@@ -6,6 +6,7 @@
 // built before the simulation starts.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct CosimOptions {
   KernelConfig config;
   int issue_interval = 1;       // the RTL's II (its design point is 1)
   std::filesystem::path waves;  // FST of the RTL's signals, or empty
+  // Called after each packet with the packets done and their total (progress on long runs).
+  std::function<void(uint64_t done, uint64_t total)> packet_done;
 };
 
 struct CosimResult {
