@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -14,6 +15,7 @@
 #include "designs/design_runner.hpp"
 #include "io/stereo_source.hpp"
 #include "stereo/disparity_io.hpp"
+#include "stereo/evaluation.hpp"
 #include "stereo/stereo_recording.hpp"
 #include "stereo/streamed_reference.hpp"
 
@@ -104,12 +106,12 @@ class StreamedOutput {
     created_.add(base_ + ".csv");
   }
   void write(std::span<const DisparityEvent> events) {
-    counts_.add(events);
+    count_disparities(events_per_disparity_, events);
     if (writer_) writer_->write(events);
   }
   // Returns whether d = 0 dominated the disparities (and was warned about).
   bool finish() {
-    const bool zero_dominated = warn_if_zero_disparity_dominates(counts_.per_disparity());
+    const bool zero_dominated = warn_if_zero_disparity_dominates(events_per_disparity_);
     if (writer_) {
       writer_->close();
       created_.commit();
@@ -122,7 +124,7 @@ class StreamedOutput {
   std::string base_;
   std::optional<DisparityWriter> writer_;
   CreatedFiles created_;
-  DisparityCounts counts_;
+  std::vector<uint64_t> events_per_disparity_;
 };
 
 // The software reference streams: chunks in, disparity events written as they come, so a stream

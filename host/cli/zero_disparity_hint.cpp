@@ -9,14 +9,6 @@
 
 namespace threefold::cli {
 
-void DisparityCounts::add(std::span<const DisparityEvent> events) {
-  for (const DisparityEvent& e : events) {
-    const auto d = static_cast<size_t>(e.disparity);
-    if (d >= per_disparity_.size()) per_disparity_.resize(d + 1, 0);
-    ++per_disparity_[d];
-  }
-}
-
 bool warn_if_zero_disparity_dominates(std::span<const uint64_t> events_per_disparity) {
   // Fewer events than this and a histogram's largest bin is chance.
   constexpr uint64_t enough_events = 100;

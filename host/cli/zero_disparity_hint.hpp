@@ -3,21 +3,8 @@
 // the smallest d. When it is the most frequent disparity, the output says little about depth.
 #include <cstdint>
 #include <span>
-#include <vector>
-
-#include "stereo/stereo_params.hpp"
 
 namespace threefold::cli {
-
-// Disparity events per d, as they are written.
-class DisparityCounts {
- public:
-  void add(std::span<const DisparityEvent> events);
-  const std::vector<uint64_t>& per_disparity() const { return per_disparity_; }
-
- private:
-  std::vector<uint64_t> per_disparity_;
-};
 
 // Prints a warning to stderr when d = 0 holds more than twice the events of any other
 // disparity (and there are enough events to say so): a sparse recording, or LEFT and RIGHT given

@@ -31,11 +31,8 @@ void extend(std::array<int64_t, 2>& span, int64_t t) {
 
 void count(EvaluationResult& r, std::span<const DisparityEvent> events) {
   r.disparity_events = events.size();
-  for (const DisparityEvent& e : events) {
-    if (e.disparity >= r.histogram.size()) r.histogram.resize(e.disparity + 1u, 0);
-    ++r.histogram[e.disparity];
-    extend(r.output_span_us, e.t_us);
-  }
+  count_disparities(r.histogram, events);
+  for (const DisparityEvent& e : events) extend(r.output_span_us, e.t_us);
 }
 
 }  // namespace
@@ -57,6 +54,15 @@ double covered(const std::array<int64_t, 2>& span, const std::array<int64_t, 2>&
   return std::clamp(double(overlap) / double(length), 0.0, 1.0);
 }
 }  // namespace
+
+void count_disparities(std::vector<uint64_t>& events_per_disparity,
+                       std::span<const DisparityEvent> events) {
+  for (const DisparityEvent& e : events) {
+    if (e.disparity >= events_per_disparity.size())
+      events_per_disparity.resize(e.disparity + 1u, 0);
+    ++events_per_disparity[e.disparity];
+  }
+}
 
 double EvaluationResult::truth_span_covered() const {
   return covered(truth_span_us, output_span_us);

@@ -53,6 +53,10 @@ struct EvaluationResult {
   std::vector<int> largest_peaks(size_t k) const;
 };
 
+// Adds the events to a histogram of events per disparity value (grown as needed).
+void count_disparities(std::vector<uint64_t>& events_per_disparity,
+                       std::span<const DisparityEvent> events);
+
 // Histogram only (no ground truth).
 EvaluationResult evaluate(std::span<const DisparityEvent> events);
 // With ground truth: a stereo text file whose sixth column is the true disparity of each event.
