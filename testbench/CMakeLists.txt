@@ -28,9 +28,7 @@ endfunction()
 
 threefold_testbench(three_way_nstlogo TIMEOUT 300 LABELS "model"
   ARGS --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
-# Label heavy: a whole recording on several builds, minutes each under the sanitizers. CI's
-# sanitizer pass leaves heavy and slow out; make test-sanitize runs everything.
-threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model;heavy"
+threefold_testbench(three_way_moving_persons TIMEOUT 600 LABELS "model"
   ARGS ${THREEFOLD_STREAMS_DIR}/moving_persons.stereo.txt)
 threefold_testbench(three_way_bundled_scene TIMEOUT 1200 LABELS "model;slow"
   ARGS --expect-paper-order ${THREEFOLD_SCENE_DIR}/left.dat ${THREEFOLD_SCENE_DIR}/right.dat)
@@ -87,7 +85,8 @@ function(threefold_cosim_test name)
                    -- $<TARGET_FILE:threefold-cosim> ${T_ARGS})
   set_tests_properties(cosim/${name} PROPERTIES LABELS cosim TIMEOUT ${T_TIMEOUT})
 endfunction()
-# The bundled scene's co-simulations are heavy (see three_way_moving_persons).
+# Label heavy: the bundled scene co-simulated, minutes each under the sanitizers. CI's sanitizer
+# pass leaves heavy and slow out; make test-sanitize runs everything.
 
 threefold_cosim_test(level_producer_nstlogo TIMEOUT 120 STATUS 0
   ARGS --no-model --left-camera 1 --sensor 128x128 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt)
