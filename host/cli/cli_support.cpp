@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <map>
+#include <tuple>
 
 namespace threefold::cli {
 
@@ -39,11 +40,7 @@ void add_read_options(CLI::App& command, ReadOptions& options) {
       .add_option_function<std::string>(
           "--sensor",
           [&options](const std::string& size) {
-            int w = 0, h = 0;
-            if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0)
-              throw CLI::ValidationError("--sensor", "expected WIDTHxHEIGHT, e.g. 320x240");
-            options.width = w;
-            options.height = h;
+            std::tie(options.width, options.height) = parse_sensor_size(size);
           },
           "Sensor size WIDTHxHEIGHT; events outside it are bad records (default: from the file's "
           "header, else unchecked)")
@@ -106,6 +103,13 @@ std::string format_rate(double events_per_s) {
   if (events_per_s >= 1e6) return fmt::format("{:.2f} Mev/s", events_per_s / 1e6);
   if (events_per_s >= 1e3) return fmt::format("{:.1f} kev/s", events_per_s / 1e3);
   return fmt::format("{:.0f} ev/s", events_per_s);
+}
+
+std::pair<int, int> parse_sensor_size(const std::string& text) {
+  int width = 0, height = 0;
+  if (std::sscanf(text.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
+    throw CLI::ValidationError("--sensor", "expected WIDTHxHEIGHT, e.g. 320x240");
+  return {width, height};
 }
 
 int64_t parse_duration_us(const std::string& text, const char* option) {

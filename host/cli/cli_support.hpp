@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/event_reader.hpp"
@@ -43,6 +44,9 @@ class CreatedFiles {
  private:
   std::vector<std::filesystem::path> paths_;
 };
+
+// --sensor's "WIDTHxHEIGHT"; CLI::ValidationError otherwise.
+std::pair<int, int> parse_sensor_size(const std::string& text);
 
 // "10ms", "500us", "0.01s" (a bare number is microseconds) as whole microseconds, at least 1;
 // CLI::ValidationError naming `option` otherwise.

@@ -28,14 +28,7 @@ struct RenderArgs {
 constexpr int min_width_px = 320;
 
 std::pair<int, int> sensor_size(const RenderArgs& args, std::span<const DisparityEvent> events) {
-  if (args.sensor) {
-    int width = 0, height = 0;
-    char x = 0;
-    if (std::sscanf(args.sensor->c_str(), "%d%c%d", &width, &x, &height) != 3 || x != 'x' ||
-        width <= 0 || height <= 0)
-      throw CLI::ValidationError("--sensor", "expected WIDTHxHEIGHT, e.g. 240x180");
-    return {width, height};
-  }
+  if (args.sensor) return parse_sensor_size(*args.sensor);
   if (const auto from_header = disparity_file_sensor_size(args.input)) return *from_header;
   // CSV has no header: the coordinate range is the best guess, and says so.
   int width = 1, height = 1;
