@@ -79,6 +79,11 @@ struct CycleSim::Kernel {
   bool blocked_write = false;
   int blocked_site = -1;
   int state_signal = -1, blocked_signal = -1, invocations_signal = -1;
+  // The SystemC process serving this kernel's invocations in the current run, and its next one.
+  bool worker_alive = false;
+  bool retire = false;
+  std::function<void()> next_body;
+  sc_core::sc_event wake;
 };
 
 CycleSim::CycleSim(CycleSimOptions options)
@@ -469,40 +474,66 @@ void CycleSim::launch_autorun(const std::string& name, std::function<void()> bod
   spawn_kernel(kernel_named(name), std::move(body), true);
 }
 
-// One SystemC process per invocation of a launched kernel; an autorun kernel's process calls its
-// body again each time it returns, until the run stops it.
+// One SystemC process per kernel and run serves all its invocations: SystemC keeps ~125 bytes of
+// every process it ever spawned, so a process per invocation made a long stream's memory grow
+// with its launches. An autorun kernel's invocation calls its body again each time it returns,
+// until the run stops it.
 void CycleSim::spawn_kernel(Kernel& k, std::function<void()> body, bool autorun) {
   k.live = true;
   k.abort = false;
   k.autorun = autorun;
+  k.next_body = std::move(body);
+  if (k.worker_alive) {
+    k.wake.notify();  // immediate: the invocation starts in this delta, as a spawned one would
+    return;
+  }
+  k.worker_alive = true;
+  k.retire = false;
   sc_core::sc_spawn_options options;
   options.set_stack_size(kernel_stack_bytes);
   sc_core::sc_spawn(
-      [this, &k, body = std::move(body)] {
-        current_ = &k;
-        set_state(k, running);
-        try {
-          do {
-            k.invocation_busy = k.invocation_bytes = 0;
-            body();
-            flush(k);
-            if (k.autorun) ++k.stats.invocations;
-          } while (k.autorun && !k.abort);
-        } catch (const SimulationAborted&) {
-        } catch (...) {
-          fail(std::current_exception());
+      [this, &k] {
+        for (;;) {
+          while (!k.next_body && !k.retire) sc_core::wait(k.wake);
+          if (!k.next_body) break;
+          run_invocation(k, std::exchange(k.next_body, nullptr));
         }
-        set_state(k, idle);
-        k.live = false;
-        if (k.autorun) return;
-        ++k.stats.invocations;
-        if (options_.record_waves)
-          waves_.change(k.invocations_signal, sc_core::sc_time_stamp().value(),
-                        k.stats.invocations);
-        --running_invocations_;
-        events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
+        k.worker_alive = false;
       },
       sc_core::sc_gen_unique_name(k.name.c_str()), &options);
+}
+
+void CycleSim::run_invocation(Kernel& k, const std::function<void()>& body) {
+  current_ = &k;
+  set_state(k, running);
+  try {
+    do {
+      k.invocation_busy = k.invocation_bytes = 0;
+      body();
+      flush(k);
+      if (k.autorun) ++k.stats.invocations;
+    } while (k.autorun && !k.abort);
+  } catch (const SimulationAborted&) {
+  } catch (...) {
+    fail(std::current_exception());
+  }
+  set_state(k, idle);
+  k.live = false;
+  if (k.autorun) return;
+  ++k.stats.invocations;
+  if (options_.record_waves)
+    waves_.change(k.invocations_signal, sc_core::sc_time_stamp().value(), k.stats.invocations);
+  --running_invocations_;
+  events_->kernels_done.notify(sc_core::SC_ZERO_TIME);
+}
+
+// The host's process has ended: each kernel's process ends once its invocation (if any) has.
+void CycleSim::retire_workers() {
+  for (auto& [name, k] : kernels_)
+    if (k->worker_alive) {
+      k->retire = true;
+      k->wake.notify(sc_core::SC_ZERO_TIME);
+    }
 }
 
 // The host's program has returned and every launched invocation has finished: the autorun
@@ -632,6 +663,7 @@ void CycleSim::run(std::function<void()> host) {
         }
         host_done = true;
         stop_autorun();
+        retire_workers();
       },
       sc_core::sc_gen_unique_name("host"), &options);
   sc_core::sc_start();
@@ -641,6 +673,9 @@ void CycleSim::run(std::function<void()> host) {
     std::rethrow_exception(std::exchange(failure_, nullptr));
   }
   if (!host_done || running_invocations_ > 0 || live_host_threads_ > 0) report_deadlock();
+  for (const auto& [name, k] : kernels_)
+    if (k->worker_alive)
+      throw std::logic_error(fmt::format("kernel {}'s process outlived the run", name));
   if (host_error) std::rethrow_exception(host_error);
 }
 
@@ -728,7 +763,7 @@ void CycleSim::report_deadlock() {
   sc_core::sc_start();
   aborting_ = false;
   for (auto& [address, c] : channels_) c->queue.clear();
-  throw DeadlockError(text, blocked, cycle);
+  throw DeadlockError(text, blocked, cycle, loop);
 }
 
 std::vector<std::string> CycleSim::leftover_warnings() const {

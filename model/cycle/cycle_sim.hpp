@@ -79,14 +79,21 @@ struct BlockedCall {
 
 class DeadlockError : public std::runtime_error {
  public:
-  DeadlockError(std::string report, std::vector<BlockedCall> blocked, uint64_t cycle)
-      : std::runtime_error(std::move(report)), blocked_(std::move(blocked)), cycle_(cycle) {}
+  DeadlockError(std::string report, std::vector<BlockedCall> blocked, uint64_t cycle,
+                std::vector<std::string> wait_for_loop = {})
+      : std::runtime_error(std::move(report)),
+        blocked_(std::move(blocked)),
+        cycle_(cycle),
+        wait_for_loop_(std::move(wait_for_loop)) {}
   const std::vector<BlockedCall>& blocked() const { return blocked_; }
   uint64_t cycle() const { return cycle_; }
+  // The wait-for cycle as a path that ends where it starts; empty when there is none.
+  const std::vector<std::string>& wait_for_loop() const { return wait_for_loop_; }
 
  private:
   std::vector<BlockedCall> blocked_;
   uint64_t cycle_;
+  std::vector<std::string> wait_for_loop_;
 };
 
 // Thrown inside a deadlocked kernel's or the host's thread to end it.
@@ -200,6 +207,8 @@ class CycleSim {
   void wait_for_autorun_to_block();
   Kernel& kernel_named(const std::string& name);
   void spawn_kernel(Kernel& k, std::function<void()> body, bool autorun);
+  void run_invocation(Kernel& k, const std::function<void()>& body);
+  void retire_workers();
   void check_cycle_limit(const Kernel& k, const std::string& where);
   void fail(std::exception_ptr error);
   void attach_module(const std::shared_ptr<NativeModule>& native, std::vector<ChannelSite> sites,
