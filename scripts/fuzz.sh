@@ -17,8 +17,23 @@ seeds_of() {
     *) echo "$root/tests/fuzz/corpus/$1" ;;
   esac
 }
+# On a terminal, a progress line while a target runs (target i of n, its seconds, time left in
+# all); nothing of it otherwise.
+progress() {
+  local index=$1 target=$2 pid=$3 start=$SECONDS
+  while kill -0 "$pid" 2>/dev/null; do
+    local done_s=$((SECONDS - start))
+    local left_s=$(((${#targets[@]} - index) * seconds + seconds - done_s))
+    printf '\r  fuzz %d/%d %-10s %3ds of %ds, about %ds left in all ' "$index" "${#targets[@]}" \
+      "$target" "$done_s" "$seconds" "$((left_s > 0 ? left_s : 0))"
+    sleep 1
+  done
+  printf '\r%78s\r' ""
+}
 # FUZZ_SKIP: targets left out (space-separated), e.g. one with an open finding.
+index=0
 for target in "${targets[@]}"; do
+  index=$((index + 1))
   if [[ " ${FUZZ_SKIP:-} " == *" $target "* ]]; then
     echo "fuzz_$target: skipped (FUZZ_SKIP)"
     continue
@@ -41,7 +56,10 @@ for target in "${targets[@]}"; do
   # timeout keeps a stuck report from stalling `make test`.
   timeout --signal=KILL $((seconds + 120)) "$binary" -max_total_time="$seconds" \
     -print_final_stats=1 -rss_limit_mb=4096 -malloc_limit_mb=2048 -timeout=20 \
-    -artifact_prefix="$artifacts" "$work" "$(seeds_of "$target")" > "$work.log" 2>&1
+    -artifact_prefix="$artifacts" "$work" "$(seeds_of "$target")" > "$work.log" 2>&1 &
+  pid=$!
+  [[ -t 1 ]] && progress "$index" "$target" "$pid"
+  wait "$pid"
   status=$?
   set -e
   runs=$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work.log" | grep -o '[0-9]*$' || echo 0)
