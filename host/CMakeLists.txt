@@ -51,6 +51,15 @@ add_library(threefold_render STATIC render/rgb_image.cpp render/disparity_colour
 target_include_directories(threefold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_render PUBLIC threefold_stereo PNG::PNG fmt::fmt PRIVATE threefold_warnings)
 
+# HTML reports: the data as JSON in one self-contained page, the channel graph drawn by
+# Graphviz's library, Chart.js inlined (host/report/web, vendored by scripts/setup-deps.sh).
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+add_library(threefold_report STATIC report/estimate_json.cpp report/deadlock_json.cpp
+            report/channel_graph_svg.cpp report/html_report.cpp)
+target_include_directories(threefold_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threefold_report PUBLIC threefold_model threefold_cycle nlohmann_json::nlohmann_json
+                      PRIVATE threefold_support PkgConfig::GVC fmt::fmt threefold_warnings)
+
 # The stereo scene simulator.
 add_library(threefold_sim STATIC sim/scene.cpp sim/event_simulator.cpp)
 target_include_directories(threefold_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -65,13 +74,14 @@ add_executable(threefold
   cli/estimate_command.cpp
   cli/eval_command.cpp
   cli/render_command.cpp
+  cli/report_option.cpp
   cli/verify_command.cpp
   cli/info_command.cpp
   cli/run_command.cpp
   cli/sim_command.cpp
   cli/testbench_commands.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_render threefold_runner
+target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_render threefold_report threefold_runner
                                         threefold_model CLI11::CLI11 nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

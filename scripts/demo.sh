@@ -2,7 +2,8 @@
 # The main job on the bundled default input (the simulated scene the build generates in
 # BUILD/scene): the software reference and its evaluation against ground truth, the three-way
 # verify (golden, PoCL, cycle model) of the seed's designs, their estimates, the cycle model's
-# timing report of each, and the waveform of the channels design.
+# timing report of each, and the waveform of the channels design; BUILD/demo/report.html shows
+# it all in one HTML report.
 set -euo pipefail
 build_dir=${1:-build}
 tf="$build_dir/threefold"
@@ -23,8 +24,14 @@ echo "== the disparity map over time, as PNG frames of 50 ms: threefold render"
 "$tf" render "$out/software.bin" --every 50ms -o "$out/frames"
 echo
 echo "== the seed's kernel designs on three builds of the same kernel files (golden C++, PoCL, cycle model)"
+frames=()
+for frame in 000004 000008 000012 000016; do
+  frames+=(--report-image "$out/frames/disparity_$frame.png")
+done
 "$tf" verify --design all --targets golden,pocl,model --truth "$scene/truth.txt" \
-  --json "$out/verify.json" "$scene/left.dat" "$scene/right.dat"
+  --json "$out/verify.json" --report "$out/report.html" "${frames[@]}" \
+  "$scene/left.dat" "$scene/right.dat"
+echo "   (open $out/report.html in a browser: estimates, channel graphs, timing charts, frames)"
 echo
 echo "== Stratix V estimates of every design (threefold estimate; model/data holds the figures and their sources)"
 "$tf" estimate --design all --brief

@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian packages threefold needs. Idempotent; prints nothing when all are present.
+# Installs the Debian packages threefold needs, then the npm packages of the HTML reports (Chart.js,
+# inlined into every report, and playwright-core, which drives Debian's chromium in the report
+# tests) into host/report/web/node_modules from its package-lock.json. Idempotent; prints nothing
+# when all are present.
 set -euo pipefail
 
 packages=(
@@ -9,6 +12,7 @@ packages=(
   clang-15 llvm-15-dev libclang-15-dev libclang-cpp15-dev libclang-common-15-dev libyaml-cpp-dev
   libsystemc-dev verilator yosys gtkwave
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers clinfo
+  libgraphviz-dev nodejs npm chromium
 )
 
 missing=()
@@ -16,12 +20,29 @@ for pkg in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
 done
-((${#missing[@]} == 0)) && exit 0
+# A machine whose nodejs comes from elsewhere (NodeSource's package bundles npm) has node and npm.
+if command -v node >/dev/null && command -v npm >/dev/null; then
+  kept=()
+  for pkg in "${missing[@]}"; do [[ "$pkg" == nodejs || "$pkg" == npm ]] || kept+=("$pkg"); done
+  missing=("${kept[@]}")
+fi
 
-echo "setup-deps: installing ${missing[*]}"
-sudo=""
-[[ $(id -u) -eq 0 ]] || sudo="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "setup-deps: done"
+if ((${#missing[@]} > 0)); then
+  echo "setup-deps: installing ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "setup-deps: done"
+fi
+
+# The lock copied into node_modules after a complete install tells whether it is still current.
+web="$(dirname "$0")/../host/report/web"
+stamp="$web/node_modules/.threefold-package-lock.json"
+if ! cmp -s "$web/package-lock.json" "$stamp"; then
+  echo "setup-deps: installing the reports' npm packages (host/report/web/package-lock.json)"
+  (cd "$web" && npm ci --silent --no-audit --no-fund >/dev/null)
+  cp "$web/package-lock.json" "$stamp"
+  echo "setup-deps: done"
+fi

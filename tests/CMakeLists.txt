@@ -42,6 +42,9 @@ threefold_gtest(stereo_tests AREA stereo LABEL unit
           unit/stereo/streamed_reference_test.cpp
   LIBS threefold_stereo threefold_sim threefold_test_support)
 
+threefold_gtest(report_tests AREA report LABEL unit
+  SOURCES unit/report/report_test.cpp
+  LIBS threefold_report)
 threefold_gtest(render_tests AREA render LABEL unit
   SOURCES unit/render/render_test.cpp
   LIBS threefold_render)
@@ -115,6 +118,7 @@ add_test(NAME cli/verify_targets_then_inputs
 set_tests_properties(cli/verify_targets_then_inputs PROPERTIES LABELS model TIMEOUT 120)
 
 add_subdirectory(bench)
+add_subdirectory(report)
 if(THREEFOLD_FUZZ)
   add_subdirectory(fuzz)
 endif()
@@ -260,6 +264,10 @@ cli_absent(run_one_camera_leaves_no_output 1 ${cli_out}/one_camera.bin
   run --design software ${one_camera} -o ${cli_out}/one_camera)
 check_golden(run_same_file_twice 1 run --design channels --target golden ${one_camera} ${one_camera})
 check_golden(run_output_is_a_folder 2 run --design software ${one_camera} -o tests/)
+# A report that cannot be written is an error when the command line is read (status 2), before
+# the run (which, on one camera only, would fail with status 1).
+check_golden(report_unwritable_path 2 run --design channels --target model ${one_camera}
+             --report /proc/threefold_cannot_write_here/report.html)
 cli_absent(convert_failure_leaves_no_output 1 ${cli_out}/seconds.dat
   convert --time-unit s --camera left ${one_camera} ${cli_out}/seconds.dat)
 check_golden(estimate_define_typo 0 estimate --design channels --brief -D SCAN_UNROL=160)

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
 #include "cli/progress_line.hpp"
+#include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
 #include "cycle/depth_search.hpp"
 #include "file/testbench_file.hpp"
@@ -27,10 +28,12 @@ struct DepthsArgs {
   size_t limit_events = 0;
   std::filesystem::path json;
   std::filesystem::path testbench;
+  ReportOptions report;
 };
 
-// The table of found depths (and its JSON), for a design or a testbench.
-void print_depths(const std::vector<model::ChannelDepths>& found, const DepthsArgs& args) {
+// The table of found depths (and its JSON), for a design or a testbench; returns the JSON.
+nlohmann::json print_depths(const std::vector<model::ChannelDepths>& found,
+                            const DepthsArgs& args) {
   fmt::print("  {:<12} {:>9} {:>16} {:>20} {:>16} {:>7}\n", "channel", "declared",
              "deadlock-free at", fmt::format("{:.0f}% throughput at", args.fraction * 100),
              fmt::format("cycles at {}", args.max_depth), "trials");
@@ -55,6 +58,27 @@ void print_depths(const std::vector<model::ChannelDepths>& found, const DepthsAr
     write_json_file(args.json, json);
     fmt::print("wrote {}\n", args.json.string());
   }
+  return json;
+}
+
+// One model run of the search, for the report's throughput-against-depth plots: the channel
+// whose depth differs from its declared one (every channel, for the run as declared).
+void record_trial(const std::map<std::string, int>& declared,
+                  const std::map<std::string, int>& trial_depths, std::optional<uint64_t> cycles,
+                  nlohmann::json& trials) {
+  bool any = false;
+  for (const auto& [name, depth] : trial_depths)
+    if (declared.count(name) && declared.at(name) != depth) {
+      trials.push_back({{"channel", name},
+                        {"depth", depth},
+                        {"cycles", cycles ? nlohmann::json(*cycles) : nullptr}});
+      any = true;
+    }
+  if (!any)
+    for (const auto& [name, depth] : declared)
+      trials.push_back({{"channel", name},
+                        {"depth", depth},
+                        {"cycles", cycles ? nlohmann::json(*cycles) : nullptr}});
 }
 
 // The search's length depends on where each channel's answer lies, so no total: what is done,
@@ -83,7 +107,20 @@ void run_testbench_depths(DepthsArgs& args) {
     fmt::print("  as declared: {} cycles\n", *found.declared_cycles);
   else
     fmt::print("  as declared: deadlocks\n");
-  print_depths(found.channels, args);
+  const nlohmann::json channels = print_depths(found.channels, args);
+  if (!args.report.path.empty()) {
+    nlohmann::json document = {
+        {"kind", "depths"},
+        {"title", "threefold depths: " + args.testbench.filename().string()},
+        {"summary", nlohmann::json::array()},
+        {"depths", {{"channels", channels}, {"trials", nlohmann::json::array()}}}};
+    add_summary(document, "testbench", args.testbench.string());
+    add_summary(
+        document, "as declared",
+        found.declared_cycles ? fmt::format("{} cycles", *found.declared_cycles) : "deadlocks");
+    add_summary(document, "note", "a testbench's search does not record its trials: no plots");
+    write_report(args.report, document);
+  }
 }
 
 void run_depths(DepthsArgs& args) {
@@ -120,19 +157,36 @@ void run_depths(DepthsArgs& args) {
              declared.timing->modelled_s() * 1e3);
   ProgressLine progress("model runs");
   uint64_t trials = 0;
+  nlohmann::json trial_json = nlohmann::json::array();
   const model::DepthTrial trial = [&](const std::map<std::string, int>& trial_depths) {
     RunSpec spec = args.spec;
     spec.model.depths = trial_depths;
     show_trial(trial_depths, progress, trials);
+    std::optional<uint64_t> cycles;
     try {
-      return std::optional<uint64_t>(run_design(spec, recording.events).timing->total_cycles);
+      cycles = run_design(spec, recording.events).timing->total_cycles;
     } catch (const model::DeadlockError&) {
-      return std::optional<uint64_t>();
     }
+    record_trial(depths, trial_depths, cycles, trial_json);
+    return cycles;
   };
   const auto found = model::search_depths(trial, depths, args.max_depth, args.fraction);
   progress.clear();
-  print_depths(found, args);
+  const nlohmann::json channels = print_depths(found, args);
+  if (!args.report.path.empty()) {
+    nlohmann::json document = seed_design_report("depths", "threefold depths: " + args.spec.design,
+                                                 {args.spec.design}, args.spec.config.defines());
+    add_summary(document, "design", args.spec.design);
+    add_summary(document, "input events", with_commas(recording.events.size()));
+    add_summary(document, "as declared",
+                fmt::format("{} cycles ({:.3f} ms modelled)", declared.timing->total_cycles,
+                            declared.timing->modelled_s() * 1e3));
+    add_summary(document, "model runs", std::to_string(trials));
+    document["depths"] = {{"channels", channels}, {"trials", trial_json}};
+    document["timings"] = {{{"label", args.spec.design + " as declared"},
+                            {"timing", model::timing_report_json(*declared.timing)}}};
+    write_report(args.report, document);
+  }
 }
 
 }  // namespace
@@ -165,6 +219,7 @@ void add_depths_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--limit-events", args->limit_events, "Use only the first N input events");
   cmd->add_option("--json", args->json, "Also write the depths as JSON");
+  add_report_option(*cmd, args->report);
   cmd->add_option("--testbench", args->testbench,
                   "Size the channels of a testbench file's kernels instead of a design's")
       ->check(CLI::ExistingFile);

@@ -9,8 +9,11 @@
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
 #include "cli/kernel_file_options.hpp"
+#include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
 #include "estimator/design_estimate.hpp"
+#include "report/estimate_json.hpp"
+#include "report/html_report.hpp"
 
 namespace threefold::cli {
 namespace {
@@ -23,6 +26,7 @@ struct EstimateArgs {
   RunSpec spec;
   std::string cost_model = "stratixv";
   std::filesystem::path json;
+  ReportOptions report;
   bool brief = false;
 };
 
@@ -31,72 +35,6 @@ using model::Resources;
 
 std::string percent(double used, double available) {
   return fmt::format("{:.1f}%", 100 * used / available);
-}
-
-nlohmann::json resources_json(const Resources& r) {
-  return {{"alms", r.alms},
-          {"registers", r.registers},
-          {"m20k_blocks", r.m20k_blocks},
-          {"memory_bits", r.m20k_bits},
-          {"dsp_blocks", r.dsp_blocks}};
-}
-
-nlohmann::json to_json(const DesignEstimate& d) {
-  nlohmann::json kernels = nlohmann::json::array();
-  for (const auto& k : d.kernels) {
-    nlohmann::json loops = nlohmann::json::array(), memories = nlohmann::json::array(), sources;
-    for (const auto& l : k.loops)
-      loops.push_back(
-          {{"location", l.location},
-           {"depth", l.depth},
-           {"trip_count",
-            l.trip_count ? nlohmann::json(*l.trip_count) : nlohmann::json("data-dependent")},
-           {"ii", l.ii},
-           {"ii_reason", l.ii_reason},
-           {"latency_cycles", l.latency_cycles},
-           {"conditional", l.conditional},
-           {"cycles_per_invocation",
-            l.cycles_per_invocation ? nlohmann::json(*l.cycles_per_invocation) : nullptr}});
-    for (const auto& m : k.memories)
-      memories.push_back({{"name", m.name},
-                          {"words", m.words},
-                          {"width_bits", m.width_bits},
-                          {"banks", m.banks},
-                          {"reads_per_bank", m.reads_per_bank},
-                          {"writes_per_bank", m.writes_per_bank},
-                          {"replicates", m.replicates},
-                          {"double_pumped", m.double_pumped},
-                          {"resources", resources_json(m.resources)}});
-    for (const auto& [source, r] : k.by_source) sources[source] = resources_json(r);
-    kernels.push_back(
-        {{"name", k.name},
-         {"loops", loops},
-         {"memories", memories},
-         {"by_source", sources},
-         {"total", resources_json(k.total)},
-         {"fmax_mhz", k.fmax_mhz},
-         {"fmax_reason", k.fmax_reason},
-         {"cycles_per_event", k.cycles_per_event ? nlohmann::json(*k.cycles_per_event) : nullptr},
-         {"cycles_per_event_note", k.cycles_per_event_note}});
-  }
-  nlohmann::json channels = nlohmann::json::array();
-  for (const auto& c : d.channels)
-    channels.push_back({{"name", c.name},
-                        {"width_bits", c.width_bits},
-                        {"depth", c.depth},
-                        {"implementation", c.implementation},
-                        {"writers", c.writers},
-                        {"readers", c.readers},
-                        {"resources", resources_json(c.resources)}});
-  return {{"design", d.design},
-          {"device", d.device.name},
-          {"kernels", kernels},
-          {"channels", channels},
-          {"kernels_total", resources_json(d.kernels_total)},
-          {"board_support_package", resources_json(d.board_support_package)},
-          {"total", resources_json(d.total)},
-          {"fmax_mhz", d.fmax_mhz},
-          {"fmax_reason", d.fmax_reason}};
 }
 
 void print_design(const DesignEstimate& d, bool brief) {
@@ -237,11 +175,29 @@ void run_kernel_file_estimate(const EstimateArgs& args) {
     fmt::print("\nnot priced yet:\n");
     for (const std::string& n : notes) fmt::print("  {}\n", n);
   }
+  nlohmann::json json = report::estimate_json(estimate);
+  json["not_priced"] = notes;
   if (!args.json.empty()) {
-    nlohmann::json json = to_json(estimate);
-    json["not_priced"] = notes;
     std::ofstream(args.json) << json.dump(2) << "\n";
     fmt::print("wrote {}\n", args.json.string());
+  }
+  if (!args.report.path.empty()) {
+    std::vector<std::filesystem::path> files{args.kernel_file};
+    files.insert(files.end(), args.c_models.begin(), args.c_models.end());
+    for (const auto& dir : args.include_dirs) files.push_back(dir / ".");
+    nlohmann::json summary = nlohmann::json::array(
+        {{"kernel file", args.kernel_file.string()},
+         {"device", estimate.device.name},
+         {"fmax", fmt::format("{:.0f} MHz ({})", estimate.fmax_mhz, estimate.fmax_reason)},
+         {"ALMs", fmt::format("{:.0f} of {:.0f} ({})", estimate.total.alms, estimate.device.alms,
+                              percent(estimate.total.alms, estimate.device.alms))}});
+    for (const std::string& n : notes) summary.push_back({"not priced yet", n});
+    write_report(args.report,
+                 {{"kind", "estimate"},
+                  {"title", "threefold estimate: " + args.kernel_file.filename().string()},
+                  {"summary", summary},
+                  {"estimates", nlohmann::json::array({json})},
+                  {"sources", report::kernel_sources(nlohmann::json::array({json}), files)}});
   }
 }
 
@@ -260,12 +216,32 @@ void run_estimate(const EstimateArgs& args) {
         model::estimate_design(design, args.spec.config.defines(), args.cost_model));
     print_design(estimates.back(), args.brief);
     fmt::print("\n");
-    json.push_back(to_json(estimates.back()));
+    json.push_back(report::estimate_json(estimates.back()));
   }
   if (args.cost_model == "stratixv") print_paper_comparison(estimates);
   if (!args.json.empty()) {
     std::ofstream(args.json) << json.dump(2) << "\n";
     fmt::print("wrote {}\n", args.json.string());
+  }
+  if (!args.report.path.empty()) {
+    nlohmann::json summary =
+        nlohmann::json::array({{"designs", fmt::format("{}", fmt::join(designs, ", "))},
+                               {"device", estimates.front().device.name},
+                               {"cost model", args.cost_model}});
+    for (const DesignEstimate& d : estimates)
+      summary.push_back(
+          {"design " + d.design,
+           fmt::format("{:.0f} ALMs ({}), {:.0f} M20K ({}), fmax {:.0f} MHz", d.total.alms,
+                       percent(d.total.alms, d.device.alms), d.total.m20k_blocks,
+                       percent(d.total.m20k_blocks, d.device.m20k_blocks), d.fmax_mhz)});
+    nlohmann::json document = {
+        {"kind", "estimate"},
+        {"title", fmt::format("threefold estimate: {}", fmt::join(designs, ", "))},
+        {"summary", summary},
+        {"estimates", json},
+        {"sources", report::kernel_sources(json, seed_kernel_files(designs))}};
+    if (args.cost_model == "stratixv") document["paper_table1"] = paper_table1_json();
+    write_report(args.report, document);
   }
 }
 
@@ -311,6 +287,7 @@ void add_estimate_command(CLI::App& app) {
       ->default_str("stratixv");
   cmd->add_option("--json", args->json, "Also write the estimate as JSON");
   cmd->add_flag("--brief", args->brief, "Only the resource table");
+  add_report_option(*cmd, args->report);
   cmd->add_option_function<std::string>(
          "--sensor",
          [args](const std::string& size) {

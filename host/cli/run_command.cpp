@@ -9,11 +9,13 @@
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
 #include "cli/progress_line.hpp"
+#include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "cli/zero_disparity_hint.hpp"
 #include "designs/design_runner.hpp"
 #include "io/stereo_source.hpp"
+#include "report/deadlock_json.hpp"
 #include "stereo/disparity_io.hpp"
 #include "stereo/evaluation.hpp"
 #include "stereo/stereo_recording.hpp"
@@ -22,11 +24,18 @@
 namespace threefold::cli {
 namespace {
 
+std::string recording_names(const std::vector<std::filesystem::path>& inputs) {
+  std::string names;
+  for (const auto& input : inputs) names += (names.empty() ? "" : " ") + input.string();
+  return names;
+}
+
 struct RunArgs {
   std::vector<std::filesystem::path> inputs;
   std::string target = "golden";
   std::filesystem::path output;
   std::filesystem::path timeline_csv, timing_json;
+  ReportOptions report;
   RunSpec spec;
   ReadOptions read;
   TestbenchCommand testbench;
@@ -165,6 +174,7 @@ void run(RunArgs& args) {
     if (!args.inputs.empty())
       throw CLI::ValidationError("--testbench", "give a testbench file or LEFT RIGHT, not both");
     args.testbench.targets = {args.target};
+    args.testbench.report = args.report;
     run_testbench_command(args.testbench, false);
     return;
   }
@@ -204,7 +214,28 @@ void run(RunArgs& args) {
     output.write(events);
     progress.update(packets.input_events());
   };
-  const RunOutcome outcome = run_design_streamed(args.spec, packets, window, outputs);
+  const auto report_document = [&] {
+    nlohmann::json document = seed_design_report(
+        "run", fmt::format("threefold run: {} on {}", args.spec.design, args.target),
+        {args.spec.design}, args.spec.config.defines());
+    add_summary(document, "design", args.spec.design);
+    add_summary(document, "target", args.target);
+    add_summary(document, "recording", recording_names(args.inputs));
+    return document;
+  };
+  RunOutcome outcome;
+  try {
+    outcome = run_design_streamed(args.spec, packets, window, outputs);
+  } catch (const model::DeadlockError& e) {
+    progress.clear();
+    if (!args.report.path.empty()) {
+      nlohmann::json document = report_document();
+      document["deadlock"] = report::deadlock_json(e);
+      document["verdict"] = {{"text", "deadlock"}, {"ok", false}};
+      write_report(args.report, document);
+    }
+    throw;
+  }
   progress.clear();
   const DesignRun& r = outcome.run;
   if (output.finish() && args.spec.design == "simple")
@@ -254,6 +285,23 @@ void run(RunArgs& args) {
                  gtkw_path(args.spec.model.waves).string(),
                  gtkw_path(args.spec.model.waves).string(), args.spec.model.waves.string());
   }
+  if (!args.report.path.empty()) {
+    nlohmann::json document = report_document();
+    add_summary(document, "events",
+                fmt::format("{} in, {} {}, {} disparity", with_commas(r.counts.input_events),
+                            with_commas(r.counts.aggregated_events), r.device_stage,
+                            with_commas(r.counts.disparity_events)));
+    if (outcome.timing) {
+      const model::TimingReport& timing = *outcome.timing;
+      add_summary(document, "board", timing.board);
+      add_summary(document, "modelled display rate",
+                  format_rate(timing.display_rate()) + " disparity events");
+      document["timings"] = {{{"label", args.spec.design + " on the cycle model"},
+                              {"timing", model::timing_report_json(timing)}}};
+    }
+    document["verdict"] = {{"text", "ran to the end"}, {"ok", true}};
+    write_report(args.report, document);
+  }
 }
 
 }  // namespace
@@ -301,6 +349,7 @@ void add_run_command(CLI::App& app) {
                   "disparity_events, display_rate_ev_per_s)");
   cmd->add_option("--timing-json", args->timing_json,
                   "Cycle model: write the timing report as JSON");
+  add_report_option(*cmd, args->report);
   add_read_options(*cmd, args->read);
   cmd->callback([args] { run(*args); });
 }

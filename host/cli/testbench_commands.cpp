@@ -9,14 +9,19 @@
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/report_option.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "estimator/channel_graph.hpp"
+#include "estimator/design_estimate.hpp"
 #include "file/testbench_file.hpp"
 #include "frontend/sdk_frontend.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
 #include "pocl/sdk_pocl_backend.hpp"
+#include "report/deadlock_json.hpp"
+#include "report/estimate_json.hpp"
+#include "report/html_report.hpp"
 #include "runner/testbench_run.hpp"
 #include "runner/verdict.hpp"
 #include "runtime/thread_runtime.hpp"
@@ -80,12 +85,44 @@ void add_testbench_options(CLI::App& command, TestbenchCommand& options, const s
       ->default_str("1000000000");
 }
 
+namespace {
+
+// The report's document before the runs: the kernel file's estimate (from a module of its own:
+// the estimator's passes change the IR), its source and the testbench.
+nlohmann::json testbench_report(const Testbench& tb, const model::SdkSource& source,
+                                const TestbenchCommand& command, bool verify) {
+  model::SdkModule module = model::compile_sdk_source(source);
+  const nlohmann::json estimate = report::estimate_json(
+      model::estimate_sdk_module(tb.kernel_files.front().stem().string(), *module.module));
+  nlohmann::json document = {
+      {"kind", "testbench"},
+      {"title", fmt::format("threefold {} --testbench {}", verify ? "verify" : "run",
+                            command.testbench.filename().string())},
+      {"summary", nlohmann::json::array()},
+      {"estimates", nlohmann::json::array({estimate})},
+      {"sources", report::kernel_sources(nlohmann::json::array({estimate}), tb.kernel_files)}};
+  add_summary(document, "testbench", command.testbench.string());
+  add_summary(document, "kernel file", tb.kernel_files.front().string());
+  add_summary(document, "targets", fmt::format("{}", fmt::join(command.targets, ", ")));
+  return document;
+}
+
+}  // namespace
+
 void run_testbench_command(const TestbenchCommand& command, bool verify) {
   Testbench tb = testbench::read_testbench(command.testbench);
   const model::SdkSource source = tb.source();
   const model::SdkModule parsed = model::compile_sdk_source(source);
   testbench::check_against_program(tb, parsed.program);
   refuse_what_check_refuses(source);
+  nlohmann::json document;
+  if (!command.report.path.empty()) document = testbench_report(tb, source, command, verify);
+  // The report of a run that ends here: what ran, and how it ended.
+  const auto report_ending = [&](const std::string& verdict, bool ok) {
+    if (command.report.path.empty()) return;
+    document["verdict"] = {{"text", verdict}, {"ok", ok}};
+    write_report(command.report, document);
+  };
   fmt::print("testbench {} ({} launch{}, kernel file {})\n", command.testbench.filename().string(),
              tb.launches.size(), tb.launches.size() == 1 ? "" : "es",
              tb.kernel_files.front().filename().string());
@@ -100,12 +137,19 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       run = testbench::run_testbench(tb, parsed.program, *backend, target);
     } catch (const runtime::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}\n", target, e.what());
+      if (!document.is_null())
+        document["deadlock"] = {{"text", e.what()}, {"blocked", nlohmann::json::array()}};
+      report_ending(target + ": deadlock", false);
       exit_with(VerifyStatus::deadlock);
     } catch (const model::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}", target, e.what());
+      if (!document.is_null()) document["deadlock"] = report::deadlock_json(e);
+      report_ending(target + ": deadlock", false);
       exit_with(VerifyStatus::deadlock);
     } catch (const model::RunawayError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
+      if (!document.is_null()) add_summary(document, target + ": timeout", e.what());
+      report_ending(target + ": timeout", false);
       exit_with(VerifyStatus::timeout);
     } catch (const runtime::TimeoutError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
@@ -113,6 +157,22 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       std::_Exit(int(VerifyStatus::timeout));  // a spinning kernel thread cannot be joined
     }
     fmt::print("{}: {}\n", target, run.execution_mode);
+    if (!document.is_null()) {
+      add_summary(document, target, run.execution_mode);
+      if (target == "model") {
+        // Fills for the channel graph, in the shape of a timing report's channels.
+        nlohmann::json channels = nlohmann::json::array();
+        for (const auto& [channel, fill] : run.result.channel_max_fill)
+          channels.push_back({{"name", channel}, {"max_fill", fill}});
+        document["timings"] = nlohmann::json::array();
+        add_summary(
+            document, "modelled",
+            fmt::format("{} cycles at {:.1f} MHz = {:.3f} us", run.result.cycles,
+                        run.result.clock_mhz, double(run.result.cycles) / run.result.clock_mhz));
+        document["fills"] = {{"design", tb.kernel_files.front().stem().string()},
+                             {"channels", channels}};
+      }
+    }
     // Only what does not depend on the machine is printed (wall times go to --json): the
     // output is a golden file's. Fills on golden and ir depend on how threads interleave.
     if (target == "model") {
@@ -160,6 +220,11 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
                                                fmt::join(command.targets, ", "),
                                                tb.expected.empty() ? "" : " and as expected")
                                  : std::string("verdict: DIFFERENCES (see above)"));
+  for (const std::string& difference : verdict.differences)
+    if (!document.is_null()) add_summary(document, "difference", difference);
+  report_ending(
+      identical ? fmt::format("{} bit-identical", fmt::join(command.targets, ", ")) : "DIFFERENCES",
+      identical);
   if (!identical) exit_with(verdict.status());
 }
 

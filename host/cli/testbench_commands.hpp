@@ -3,6 +3,8 @@
 // builds (golden, ir, model), through the launch seam.
 #include <CLI/CLI.hpp>
 
+#include "cli/report_option.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@ struct TestbenchCommand {
   double clock_mhz = 0;                 // model: 0 for the estimated fmax
   uint64_t max_cycles = 1'000'000'000;  // model: a run still going after this many cycles ends
   std::filesystem::path json;
+  ReportOptions report;  // --report FILE.html of run and verify
 };
 
 // --testbench (described by `help`), --timeout and --max-cycles.

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/design_defines.hpp"
 #include "cli/progress_line.hpp"
+#include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "estimator/cost_model.hpp"
@@ -28,6 +29,7 @@ struct VerifyArgs {
   std::vector<std::string> targets{"golden", "pocl"};
   std::filesystem::path truth;
   std::filesystem::path json;
+  ReportOptions report;
   RunSpec spec;
   ReadOptions read;
   TestbenchCommand testbench;
@@ -118,6 +120,7 @@ void run_verify(VerifyArgs& args) {
     args.testbench.targets =
         args.targets_given ? args.targets : std::vector<std::string>{"golden", "ir", "model"};
     args.testbench.json = args.json;
+    args.testbench.report = args.report;
     run_testbench_command(args.testbench, true);
     return;
   }
@@ -231,6 +234,29 @@ void run_verify(VerifyArgs& args) {
                                           : nlohmann::json(nullptr)}});
   }
   const std::optional<bool> paper_order = print_paper_comparison(rows);
+  if (!args.report.path.empty()) {
+    nlohmann::json document =
+        seed_design_report("verify", fmt::format("threefold verify: {}", fmt::join(designs, ", ")),
+                           designs, args.spec.config.defines());
+    std::string files;
+    for (const auto& input : args.inputs) files += (files.empty() ? "" : " ") + input.string();
+    add_summary(document, "recording", files);
+    add_summary(document, "input events", with_commas(recording.events.size()));
+    add_summary(document, "designs", fmt::format("{}", fmt::join(designs, ", ")));
+    add_summary(document, "targets", fmt::format("{}", fmt::join(args.targets, ", ")));
+    if (paper_order)
+      add_summary(document, "simple < combined < channels (the paper's order)",
+                  *paper_order ? "holds in the model" : "does NOT hold in the model");
+    document["verify"] = json;
+    document["timings"] = nlohmann::json::array();
+    for (const Row& row : rows)
+      if (row.timing)
+        document["timings"].push_back({{"label", row.design + " on the cycle model"},
+                                       {"timing", model::timing_report_json(*row.timing)}});
+    document["verdict"] = {{"text", all_identical ? "all builds bit-identical" : "DIFFERENCES"},
+                           {"ok", all_identical}};
+    write_report(args.report, document);
+  }
   // How each non-golden build ran (golden has one way only).
   bool builds_heading = false;
   for (const Row& row : rows) {
@@ -297,6 +323,7 @@ void add_verify_command(CLI::App& app) {
                   "from the reference")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "Also write the table as JSON");
+  add_report_option(*cmd, args->report);
   cmd->add_flag("--expect-paper-order", args->expect_paper_order,
                 "Exit 6 unless the model's display rates rank simple < combined < channels, as "
                 "the paper's Table 1 does (needs the model and those designs)");

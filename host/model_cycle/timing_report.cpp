@@ -107,6 +107,16 @@ nlohmann::json timing_report_json(const TimingReport& r) {
                             {"busy_cycles", k.busy_cycles},
                             {"stalled_cycles", k.stalled_cycles()},
                             {"stalled_cycles_by_channel", k.stalled_cycles_by_channel}});
+  nlohmann::json timeline = {{"bin_us", r.timeline_bin_us},
+                             {"start_us", nlohmann::json::array()},
+                             {"input_events", nlohmann::json::array()},
+                             {"disparity_events", nlohmann::json::array()}};
+  for (const TimelineBin& b : r.timeline) {
+    timeline["start_us"].push_back(b.start_us);
+    timeline["input_events"].push_back(b.input_events);
+    timeline["disparity_events"].push_back(b.disparity_events);
+  }
+  j["timeline"] = std::move(timeline);
   for (const ChannelStats& c : r.channels)
     j["channels"].push_back({{"name", c.name},
                              {"depth", c.depth},

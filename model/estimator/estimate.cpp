@@ -35,7 +35,10 @@ KernelEstimate estimate_kernel(llvm::Function& f, const detail::Analysis& a,
   llvm::ScalarEvolution se(f, libraries, assumptions, dominators, loops);
   const detail::KernelSchedule schedule = detail::schedule_kernel(f, loops, dominators, se, a, k);
   k.memories = detail::estimate_memories(f, loops, a);
-  k.by_source = detail::resources_by_source(f, loops, schedule, k.memories, a);
+  detail::SourceResources resources =
+      detail::resources_by_source(f, loops, schedule, k.memories, a);
+  k.by_source = std::move(resources.by_category);
+  k.by_line = std::move(resources.by_line);
   for (const auto& [source, r] : k.by_source) k.total += r;
   detail::estimate_kernel_fmax(f, a, k);
   detail::find_critical_loop(k);

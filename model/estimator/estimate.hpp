@@ -57,6 +57,9 @@ struct KernelEstimate {
   int straight_line_latency_cycles = 1;  // the code outside every loop, scheduled ASAP
   std::vector<MemoryEstimate> memories;
   std::map<std::string, Resources> by_source;  // operators, pipeline registers, ...
+  // By "file:line": operations, their ports and pipeline registers; memories, address
+  // arithmetic and kernel control are not attributed to lines.
+  std::map<std::string, Resources> by_line;
   Resources total;
   double fmax_mhz = 0;
   std::string fmax_reason;

@@ -16,6 +16,7 @@
 #include "estimator/addresses.hpp"
 #include "estimator/ir_facts.hpp"
 #include "estimator/ir_queries.hpp"
+#include "frontend/debug_location.hpp"
 
 namespace threefold::model::detail {
 
@@ -47,20 +48,32 @@ using LsuGroups = std::set<std::tuple<const llvm::Loop*, const llvm::Value*, std
 struct OperationResources {
   Resources operators, local_ports, channel_ends;
   LsuGroups lsu_groups;
+  std::map<LsuGroups::value_type, std::string> lsu_lines;  // a group's first access
 };
 
+// "file:line" of an instruction, or what its line is unknown as.
+std::string line_of(const llvm::Instruction& inst) {
+  const std::string location = location_of(inst.getDebugLoc());
+  return location == "?" ? "(no line)" : location;
+}
+
 OperationResources price_operations(const llvm::Function& f, const llvm::LoopInfo& loops,
-                                    const Analysis& a) {
+                                    const Analysis& a, std::map<std::string, Resources>& by_line) {
   OperationResources o;
   for (const llvm::BasicBlock& block : f) {
     for (const llvm::Instruction& inst : block) {
       const std::string cls = op_class(inst);
       if (cls.empty()) continue;
       const Resources r = operator_cost(inst, a);
-      if (cls == "global_load" || cls == "global_store")
-        o.lsu_groups.insert({loops.getLoopFor(inst.getParent()), memory_access(inst)->object, cls,
-                             address_of(inst).terms});
-      else if (cls == "local_load" || cls == "local_store")
+      if (cls == "global_load" || cls == "global_store") {
+        const LsuGroups::value_type group{loops.getLoopFor(inst.getParent()),
+                                          memory_access(inst)->object, cls, address_of(inst).terms};
+        o.lsu_groups.insert(group);
+        o.lsu_lines.try_emplace(group, line_of(inst));
+        continue;
+      }
+      by_line[line_of(inst)] += r;
+      if (cls == "local_load" || cls == "local_store")
         o.local_ports += r;
       else if (is_channel_class(cls))
         o.channel_ends += r;
@@ -89,19 +102,23 @@ Resources address_arithmetic(const llvm::Function& f, const llvm::LoopInfo& loop
   return addresses;
 }
 
-Resources load_store_units(const LsuGroups& groups, const Analysis& a) {
+Resources load_store_units(const OperationResources& o, const Analysis& a,
+                           std::map<std::string, Resources>& by_line) {
   Resources units;
-  for (const auto& group : groups) {
+  for (const auto& group : o.lsu_groups) {
     const OperationCost& c = a.costs.op(std::get<2>(group));
-    units += Resources{c.fixed_alms, c.fixed_registers, c.fixed_m20k_blocks,
-                       c.fixed_m20k_blocks * a.device.m20k_bits_per_block, 0};
+    const Resources unit{c.fixed_alms, c.fixed_registers, c.fixed_m20k_blocks,
+                         c.fixed_m20k_blocks * a.device.m20k_bits_per_block, 0};
+    units += unit;
+    by_line[o.lsu_lines.at(group)] += unit;
   }
   return units;
 }
 
 // The registers of one level's values held across stages: one stage for a multi-cycle result
 // (an M20K read is registered inside the block), one per stage until its last use.
-void add_pipeline_registers(const LevelSchedule& s, const Analysis& a, Resources& pipeline) {
+void add_pipeline_registers(const LevelSchedule& s, const Analysis& a, Resources& pipeline,
+                            std::map<std::string, Resources>& by_line) {
   for (const llvm::Instruction* inst : s.order) {
     const int bits = bits_of(inst->getType(), a.layout);
     if (bits == 0) continue;
@@ -113,13 +130,15 @@ void add_pipeline_registers(const LevelSchedule& s, const Analysis& a, Resources
     const int stages =
         (latency_of(*inst, a) > 0 && !registered_in_block ? 1 : 0) + (last_use - s.finish.at(inst));
     pipeline.registers += double(bits) * stages;
+    by_line[line_of(*inst)].registers += double(bits) * stages;
   }
 }
 
-Resources pipeline_registers(const KernelSchedule& schedule, const Analysis& a) {
+Resources pipeline_registers(const KernelSchedule& schedule, const Analysis& a,
+                             std::map<std::string, Resources>& by_line) {
   Resources pipeline;
-  add_pipeline_registers(schedule.straight_line, a, pipeline);
-  for (const LevelSchedule& s : schedule.loops) add_pipeline_registers(s, a, pipeline);
+  add_pipeline_registers(schedule.straight_line, a, pipeline, by_line);
+  for (const LevelSchedule& s : schedule.loops) add_pipeline_registers(s, a, pipeline, by_line);
   return pipeline;
 }
 
@@ -143,19 +162,20 @@ Resources local_memories(const std::vector<MemoryEstimate>& memories, const Reso
 
 }  // namespace
 
-std::map<std::string, Resources> resources_by_source(const llvm::Function& f,
-                                                     const llvm::LoopInfo& loops,
-                                                     const KernelSchedule& schedule,
-                                                     const std::vector<MemoryEstimate>& memories,
-                                                     const Analysis& a) {
-  OperationResources o = price_operations(f, loops, a);
+SourceResources resources_by_source(const llvm::Function& f, const llvm::LoopInfo& loops,
+                                    const KernelSchedule& schedule,
+                                    const std::vector<MemoryEstimate>& memories,
+                                    const Analysis& a) {
+  SourceResources s;
+  OperationResources o = price_operations(f, loops, a, s.by_line);
   o.operators += address_arithmetic(f, loops, a);
-  return {{"operators", o.operators},
-          {"pipeline registers", pipeline_registers(schedule, a)},
-          {"local memories", local_memories(memories, o.local_ports)},
-          {"load/store units", load_store_units(o.lsu_groups, a)},
-          {"channel endpoints", o.channel_ends},
-          {"kernel control", kernel_control(f, a)}};
+  s.by_category = {{"operators", o.operators},
+                   {"pipeline registers", pipeline_registers(schedule, a, s.by_line)},
+                   {"local memories", local_memories(memories, o.local_ports)},
+                   {"load/store units", load_store_units(o, a, s.by_line)},
+                   {"channel endpoints", o.channel_ends},
+                   {"kernel control", kernel_control(f, a)}};
+  return s;
 }
 
 }  // namespace threefold::model::detail

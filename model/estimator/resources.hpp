@@ -18,12 +18,17 @@ class LoopInfo;
 
 namespace threefold::model::detail {
 
-// KernelEstimate::by_source: "operators", "pipeline registers", "local memories",
-// "load/store units", "channel endpoints", "kernel control".
-std::map<std::string, Resources> resources_by_source(const llvm::Function& f,
-                                                     const llvm::LoopInfo& loops,
-                                                     const KernelSchedule& schedule,
-                                                     const std::vector<MemoryEstimate>& memories,
-                                                     const Analysis& a);
+struct SourceResources {
+  // KernelEstimate::by_source: "operators", "pipeline registers", "local memories",
+  // "load/store units", "channel endpoints", "kernel control".
+  std::map<std::string, Resources> by_category;
+  // KernelEstimate::by_line: what the operations of each "file:line" cost (operators, memory
+  // ports, channel endpoints, LSUs, the pipeline registers their results need).
+  std::map<std::string, Resources> by_line;
+};
+
+SourceResources resources_by_source(const llvm::Function& f, const llvm::LoopInfo& loops,
+                                    const KernelSchedule& schedule,
+                                    const std::vector<MemoryEstimate>& memories, const Analysis& a);
 
 }  // namespace threefold::model::detail
