@@ -47,7 +47,8 @@ target_compile_options(threefold_stereo PRIVATE -O3)
 
 # Pictures of results: disparity frames as PNG (libpng).
 add_library(threefold_render STATIC render/rgb_image.cpp render/disparity_colours.cpp
-            render/legend.cpp render/disparity_frames.cpp)
+            render/legend.cpp render/disparity_frames.cpp render/level_colours.cpp
+            render/level_frames.cpp)
 target_include_directories(threefold_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(threefold_render PUBLIC threefold_stereo PNG::PNG fmt::fmt PRIVATE threefold_warnings)
 

@@ -22,12 +22,15 @@ echo "== accuracy against the simulator's ground truth: threefold eval"
 echo
 echo "== the disparity map over time, as PNG frames of 50 ms: threefold render"
 "$tf" render "$out/software.bin" --every 50ms -o "$out/frames"
+echo "   and both cameras' level frames (threefold render --levels)"
+"$tf" render --levels "$scene/left.dat" "$scene/right.dat" --every 50ms -o "$out/levels"
 echo
 echo "== the seed's kernel designs on three builds of the same kernel files (golden C++, PoCL, cycle model)"
 frames=()
 for frame in 000004 000008 000012 000016; do
   frames+=(--report-image "$out/frames/disparity_$frame.png")
 done
+frames+=(--report-image "$out/levels/levels_000010.png")
 "$tf" verify --design all --targets golden,pocl,model --truth "$scene/truth.txt" \
   --json "$out/verify.json" --report "$out/report.html" "${frames[@]}" \
   "$scene/left.dat" "$scene/right.dat"

@@ -253,6 +253,10 @@ check_golden(eval_zero_disparity_dominates 0 eval tests/data/cli/eval_mostly_zer
 # is an error before anything is read.
 check_golden(render_csv_frames 0 render tests/data/cli/eval_disparities_whole.csv --every 500us
              -o ${cli_out}/render_frames)
+# render --levels: the level frames of both cameras from a recording (its level events are the
+# software reference's), the colour map's ends the 99th percentile of |level|.
+check_golden(render_level_frames 0 render --levels ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt
+             --sensor 128x128 --left-camera 1 --every 100ms -o ${cli_out}/render_levels)
 check_golden(render_unwritable_folder 1 render tests/data/cli/eval_disparities_whole.csv
              -o /proc/threefold_cannot_write_here)
 cli_absent(render_too_many_frames_leaves_no_index 2 ${cli_out}/render_too_many/frames.csv render

@@ -12,11 +12,6 @@
 namespace threefold {
 namespace {
 
-int64_t window_start(int64_t t_us, int64_t window_us) {
-  const int64_t q = t_us / window_us;
-  return (t_us % window_us < 0 ? q - 1 : q) * window_us;  // floor, for times before 0 too
-}
-
 std::pair<int64_t, int64_t> time_span(std::span<const DisparityEvent> events) {
   const auto [first, last] = std::minmax_element(
       events.begin(), events.end(),
@@ -24,17 +19,25 @@ std::pair<int64_t, int64_t> time_span(std::span<const DisparityEvent> events) {
   return {first->t_us, last->t_us};
 }
 
-// The legend's digits stay legible on frames drawn at one pixel per sensor pixel.
-int legend_scale(int pixel_scale) { return std::max(2, pixel_scale); }
-
 }  // namespace
+
+int64_t frame_window_start(int64_t t_us, int64_t window_us) {
+  const int64_t q = t_us / window_us;
+  return (t_us % window_us < 0 ? q - 1 : q) * window_us;
+}
+
+size_t window_count(int64_t first_us, int64_t last_us, int64_t window_us) {
+  return size_t((frame_window_start(last_us, window_us) - frame_window_start(first_us, window_us)) /
+                window_us) +
+         1;
+}
+
+int frame_legend_scale(int pixel_scale) { return std::max(2, pixel_scale); }
 
 size_t frame_count(std::span<const DisparityEvent> events, int64_t window_us) {
   if (events.empty()) return 0;
   const auto [first_us, last_us] = time_span(events);
-  return size_t((window_start(last_us, window_us) - window_start(first_us, window_us)) /
-                window_us) +
-         1;
+  return window_count(first_us, last_us, window_us);
 }
 
 void render_disparity_frames(std::span<const DisparityEvent> events, const FrameOptions& options,
@@ -49,12 +52,13 @@ void render_disparity_frames(std::span<const DisparityEvent> events, const Frame
       in_time_order.begin(), in_time_order.end(),
       [](const DisparityEvent& a, const DisparityEvent& b) { return a.t_us < b.t_us; });
   const int image_height = options.height * options.scale;
-  const int64_t first_window_us = window_start(in_time_order.front().t_us, options.window_us);
+  const int64_t first_window_us = frame_window_start(in_time_order.front().t_us, options.window_us);
   const size_t frames = frame_count(in_time_order, options.window_us);
   auto next = in_time_order.begin();
   for (size_t index = 0; index < frames; ++index) {
     RgbImage image(options.width * options.scale,
-                   image_height + legend_height(legend_scale(options.scale)), no_event_colour);
+                   image_height + legend_height(frame_legend_scale(options.scale)),
+                   no_event_colour);
     FrameInfo info{index, first_window_us + int64_t(index) * options.window_us, 0, 0};
     info.end_us = info.begin_us + options.window_us;
     for (; next != in_time_order.end() && next->t_us < info.end_us; ++next) {
@@ -67,7 +71,7 @@ void render_disparity_frames(std::span<const DisparityEvent> events, const Frame
                       options.scale, disparity_colour(next->disparity, options.max_disparity));
       ++info.events;
     }
-    draw_legend(image, image_height, options.max_disparity, legend_scale(options.scale));
+    draw_legend(image, image_height, options.max_disparity, frame_legend_scale(options.scale));
     emit(info, image);
   }
 }

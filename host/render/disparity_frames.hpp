@@ -26,6 +26,12 @@ struct FrameInfo {
 // Windows start at a multiple of window_us: the first holds the first event, the last the
 // newest; empty windows between are frames too, so that frame N always begins N windows in.
 size_t frame_count(std::span<const DisparityEvent> events, int64_t window_us);
+// The start of the window holding t_us (floor, for times before 0 too), and how many windows
+// span first_us .. last_us.
+int64_t frame_window_start(int64_t t_us, int64_t window_us);
+size_t window_count(int64_t first_us, int64_t last_us, int64_t window_us);
+// The legend's digits stay legible on frames drawn at one pixel per sensor pixel.
+int frame_legend_scale(int pixel_scale);
 
 // Calls `emit` once per frame, in time order. Events may come in any order; one outside the
 // sensor is an std::invalid_argument naming it.

@@ -1,9 +1,11 @@
 #include "render/legend.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "render/disparity_colours.hpp"
+#include "render/level_colours.hpp"
 
 namespace threefold {
 namespace {
@@ -11,8 +13,8 @@ namespace {
 constexpr int glyph_width = 3, glyph_height = 5, gap = 2, bar_height = 5;
 constexpr Rgb text_colour{230, 230, 230};
 
-// 3x5 glyphs, one row per 3-bit value (bit 2 is the left column): digits and 'd', '='.
-constexpr std::array<std::array<uint8_t, glyph_height>, 12> glyphs{{
+// 3x5 glyphs, one row per 3-bit value (bit 2 is the left column): digits and 'd', '=', '-'.
+constexpr std::array<std::array<uint8_t, glyph_height>, 13> glyphs{{
     {7, 5, 5, 5, 7},  // 0
     {2, 6, 2, 2, 7},  // 1
     {7, 1, 7, 4, 7},  // 2
@@ -25,9 +27,10 @@ constexpr std::array<std::array<uint8_t, glyph_height>, 12> glyphs{{
     {7, 5, 7, 1, 7},  // 9
     {1, 1, 7, 5, 7},  // d
     {0, 7, 0, 7, 0},  // =
+    {0, 0, 7, 0, 0},  // -
 }};
 
-int glyph_index(char c) { return c == 'd' ? 10 : c == '=' ? 11 : c - '0'; }
+int glyph_index(char c) { return c == 'd' ? 10 : c == '=' ? 11 : c == '-' ? 12 : c - '0'; }
 
 int text_width(const std::string& text, int scale) {
   return text.empty() ? 0 : int(text.size()) * (glyph_width + 1) * scale - scale;
@@ -60,6 +63,23 @@ void draw_legend(RgbImage& image, int top, int max_disparity, int scale) {
                     high = std::to_string(max_disparity);
   draw_text(image, 0, text_top, low, scale);
   draw_text(image, (image.width() - text_width(middle, scale)) / 2, text_top, middle, scale);
+  draw_text(image, image.width() - text_width(high, scale), text_top, high, scale);
+}
+
+void draw_level_legend(RgbImage& image, int top, int max_level, int scale) {
+  const int bar_top = top + gap * scale;
+  for (int x = 0; x < image.width(); ++x) {
+    const int level = image.width() > 1
+                          ? int(std::lround(-max_level + 2.0 * max_level * x / (image.width() - 1)))
+                          : 0;
+    image.fill_rect(x, bar_top, 1, bar_height * scale, level_colour(level, max_level));
+  }
+  const int text_top = bar_top + (bar_height + gap) * scale;
+  const std::string high = std::to_string(max_level);
+  std::string low = high;
+  low.insert(low.begin(), '-');  // not "-" + high: g++ 12 warns falsely (-Wrestrict) on that
+  draw_text(image, 0, text_top, low, scale);
+  draw_text(image, (image.width() - text_width("0", scale)) / 2, text_top, "0", scale);
   draw_text(image, image.width() - text_width(high, scale), text_top, high, scale);
 }
 

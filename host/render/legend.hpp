@@ -9,5 +9,7 @@ namespace threefold {
 int legend_height(int scale);
 // Draws the legend across the image's width in rows top .. top + legend_height(scale).
 void draw_legend(RgbImage& image, int top, int max_disparity, int scale);
+// The level frames' legend: -max_level .. 0 .. max_level (render/level_colours.hpp).
+void draw_level_legend(RgbImage& image, int top, int max_level, int scale);
 
 }  // namespace threefold

@@ -7,6 +7,8 @@
 #include "render/disparity_colours.hpp"
 #include "render/disparity_frames.hpp"
 #include "render/legend.hpp"
+#include "render/level_colours.hpp"
+#include "render/level_frames.hpp"
 #include "render/rgb_image.hpp"
 #include "support/test_files.hpp"
 
@@ -105,6 +107,62 @@ TEST(DisparityFrames, TimesBeforeZeroFallInTheWindowBelowThem) {
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].info.begin_us, -10);
   EXPECT_EQ(frames[1].info.begin_us, 0);
+}
+
+PixelEvent level_at(int64_t t_us, uint16_t x, uint16_t y, int32_t level, Camera camera) {
+  return {t_us, x, y, level, camera};
+}
+
+std::vector<Frame> render_levels(const std::vector<PixelEvent>& levels,
+                                 const LevelFrameOptions& options) {
+  std::vector<Frame> frames;
+  render_level_frames(levels, options, [&](const FrameInfo& info, const RgbImage& image) {
+    frames.push_back({info, image});
+  });
+  return frames;
+}
+
+TEST(LevelColours, ZeroIsBlackSignsAreBlueAndOrangeAndTheEndsClamp) {
+  EXPECT_EQ(level_colour(0, 4), (Rgb{0, 0, 0}));
+  EXPECT_EQ(level_colour(4, 4), (Rgb{255, 240, 160}));
+  EXPECT_EQ(level_colour(-4, 4), (Rgb{160, 240, 255}));
+  EXPECT_EQ(level_colour(40, 4), level_colour(4, 4));
+  EXPECT_GT(level_colour(1, 4).r, level_colour(1, 4).b);    // positive: warm
+  EXPECT_GT(level_colour(-1, 4).b, level_colour(-1, 4).r);  // negative: cold
+  EXPECT_GT(level_colour(2, 4).g, level_colour(1, 4).g);    // brighter as |level| grows
+}
+
+// Levels are state: a pixel keeps its level in later windows until a level event changes it;
+// the right camera is drawn right of the left one, past a 4-pixel gap.
+TEST(LevelFrames, EachFrameShowsTheLevelsAtItsWindowsEndForBothCameras) {
+  LevelFrameOptions options;
+  options.window_us = 100;
+  options.width = 4;
+  options.height = 2;
+  options.max_level = 2;
+  const std::vector<PixelEvent> levels{level_at(10, 1, 0, 2, Camera::left),
+                                       level_at(20, 3, 1, -1, Camera::right),
+                                       level_at(250, 1, 0, 0, Camera::left)};
+  const auto frames = render_levels(levels, options);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].info.events, 2u);
+  EXPECT_EQ(frames[1].info.events, 0u);
+  EXPECT_EQ(frames[2].info.events, 1u);
+  EXPECT_EQ(frames[0].image.width(), 2 * 4 + 4);
+  for (size_t i : {size_t(0), size_t(1)}) {
+    EXPECT_EQ(frames[i].image.at(1, 0), level_colour(2, 2)) << i;
+    EXPECT_EQ(frames[i].image.at(4 + 4 + 3, 1), level_colour(-1, 2)) << i;
+  }
+  EXPECT_EQ(frames[2].image.at(1, 0), (Rgb{0, 0, 0}));  // back to level 0
+  EXPECT_EQ(frames[2].image.at(4 + 4 + 3, 1), level_colour(-1, 2));
+}
+
+TEST(LevelFrames, AnEventOutsideTheSensorIsAnError) {
+  LevelFrameOptions options;
+  options.width = 4;
+  options.height = 2;
+  options.max_level = 1;
+  EXPECT_THROW(render_levels({level_at(0, 4, 0, 1, Camera::left)}, options), std::invalid_argument);
 }
 
 TEST(RgbImagePng, WrittenFramesReadBackPixelForPixel) {
