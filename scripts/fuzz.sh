@@ -22,7 +22,7 @@ seeds_of() {
 progress() {
   local index=$1 target=$2 pid=$3 start=$SECONDS
   while kill -0 "$pid" 2>/dev/null; do
-    local done_s=$((SECONDS - start))
+    local done_s=$((SECONDS - start > seconds ? seconds : SECONDS - start))  # + its start-up
     local left_s=$(((${#targets[@]} - index) * seconds + seconds - done_s))
     printf '\r  fuzz %d/%d %-10s %3ds of %ds, about %ds left in all ' "$index" "${#targets[@]}" \
       "$target" "$done_s" "$seconds" "$((left_s > 0 ? left_s : 0))"
