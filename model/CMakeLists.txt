@@ -53,6 +53,7 @@ add_library(threefold_cycle STATIC
   cycle/board_profile.cpp
   cycle/wave_recorder.cpp
   cycle/latency_histogram.cpp
+  cycle/activity_timeline.cpp
 )
 target_include_directories(threefold_cycle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(threefold_cycle PUBLIC SC_CPLUSPLUS=201703L)

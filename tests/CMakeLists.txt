@@ -142,7 +142,7 @@ add_dependencies(model_scene_tests bundled_scene)
 # The cycle model's runtime on small kernels (SystemC; one process, many simulations).
 threefold_gtest(cycle_model_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/cycle_model_test.cpp model/latency_histogram_test.cpp
-          model/throughput_timeline_test.cpp
+          model/throughput_timeline_test.cpp model/activity_timeline_test.cpp
   LIBS threefold_cycle threefold_designs threefold_runner)
 
 # ---- begin: repeatable options take one value per occurrence --------------------------------

@@ -31,6 +31,7 @@ class SeedModelBackend final : public ModelBackend, public HostClock {
         module_(load_kernel_module(threefold_source_dir() / "kernels" / program.file,
                                    program.defines, NativeBuild::timed)) {
     sim_.attach(module_);
+    sim_.record_activity(options.timeline_bin_us);
     const double bytes_per_cycle =
         board_["global_memory_bandwidth_gbytes_per_s"] * 1e9 / (sim_.clock_mhz() * 1e6);
     sim_.set_global_bytes_per_cycle(bytes_per_cycle);

@@ -101,12 +101,25 @@ nlohmann::json timing_report_json(const TimingReport& r) {
     j["latency_us"] = {{"p50", r.seconds(*r.latency_p50_cycles) * 1e6},
                        {"p99", r.seconds(*r.latency_p99_cycles) * 1e6},
                        {"max", r.seconds(*r.latency_max_cycles) * 1e6}};
-  for (const KernelStats& k : r.kernels)
-    j["kernels"].push_back({{"name", k.name},
-                            {"invocations", k.invocations},
-                            {"busy_cycles", k.busy_cycles},
-                            {"stalled_cycles", k.stalled_cycles()},
-                            {"stalled_cycles_by_channel", k.stalled_cycles_by_channel}});
+  for (const KernelStats& k : r.kernels) {
+    nlohmann::json kernel = {{"name", k.name},
+                             {"invocations", k.invocations},
+                             {"busy_cycles", k.busy_cycles},
+                             {"stalled_cycles", k.stalled_cycles()},
+                             {"stalled_cycles_by_channel", k.stalled_cycles_by_channel}};
+    if (k.activity_bin_cycles > 0) {
+      nlohmann::json busy = nlohmann::json::array(), stalled = nlohmann::json::array();
+      for (const auto& [busy_cycles, stalled_cycles] : k.activity) {
+        busy.push_back(busy_cycles);
+        stalled.push_back(stalled_cycles);
+      }
+      kernel["activity"] = {{"bin_us", double(k.activity_bin_cycles) / r.clock_mhz},
+                            {"bin_cycles", k.activity_bin_cycles},
+                            {"busy_cycles", busy},
+                            {"stalled_cycles", stalled}};
+    }
+    j["kernels"].push_back(std::move(kernel));
+  }
   nlohmann::json timeline = {{"bin_us", r.timeline_bin_us},
                              {"start_us", nlohmann::json::array()},
                              {"input_events", nlohmann::json::array()},

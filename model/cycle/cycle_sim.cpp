@@ -68,6 +68,7 @@ struct CycleSim::Channel {
 
 struct CycleSim::Kernel {
   std::string name;
+  size_t index = 0;  // in the activity timeline
   Module* module = nullptr;
   KernelStats stats;
   bool live = false;
@@ -161,6 +162,7 @@ void CycleSim::attach_module(const std::shared_ptr<NativeModule>& native,
       throw std::runtime_error(fmt::format("kernel {} is defined by two attached modules", name));
     auto kernel = std::make_unique<Kernel>();
     kernel->name = name;
+    kernel->index = kernels_.size();
     kernel->stats.name = name;
     kernel->module = module.get();
     if (options_.record_waves) {
@@ -272,6 +274,8 @@ void CycleSim::flush(Kernel& k) {
     }
   }
   k.stats.busy_cycles += pending;
+  if (activity_)
+    activity_->add(k.index, ActivityTimeline::busy, now_cycles(), now_cycles() + pending);
   if (pending > 0) {
     wait_cycles(pending);
     current_ = &k;
@@ -289,6 +293,7 @@ void CycleSim::stall(Kernel& k, Channel& c, bool write, int site) {
   current_ = &k;
   k.stats.stalled_cycles_by_channel[c.name + (write ? " (write)" : " (read)")] +=
       now_cycles() - start;
+  if (activity_) activity_->add(k.index, ActivityTimeline::stalled, start, now_cycles());
   k.blocked_on = nullptr;
   set_state(k, running);
   if (k.abort) throw SimulationAborted{};
@@ -385,6 +390,7 @@ int CycleSim::kernel_channel(int op, void* channel, void* value, int bytes, int 
           wait_cycles(visible - start);
           current_ = &k;
           k.stats.stalled_cycles_by_channel[c.name + " (read)"] += visible - start;
+          if (activity_) activity_->add(k.index, ActivityTimeline::stalled, start, visible);
           continue;
         }
         stall(k, c, false, site);
@@ -778,9 +784,21 @@ std::vector<std::string> CycleSim::leftover_warnings() const {
   return warnings;
 }
 
+void CycleSim::record_activity(double bin_us) {
+  if (period_ps_ == 0) throw std::logic_error("attach a module before recording activity");
+  activity_ = std::make_unique<ActivityTimeline>(
+      std::max<uint64_t>(1, uint64_t(std::llround(bin_us * options_.clock_mhz))));
+}
+
 std::vector<KernelStats> CycleSim::kernel_stats() const {
   std::vector<KernelStats> stats;
-  for (const auto& [name, k] : kernels_) stats.push_back(k->stats);
+  for (const auto& [name, k] : kernels_) {
+    stats.push_back(k->stats);
+    if (activity_) {
+      stats.back().activity_bin_cycles = activity_->bin_cycles();
+      stats.back().activity = activity_->bins(k->index);
+    }
+  }
   return stats;
 }
 

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cycle/activity_timeline.hpp"
 #include "cycle/wave_recorder.hpp"
 #include "native/instrument.hpp"
 
@@ -63,6 +64,9 @@ struct KernelStats {
   uint64_t busy_cycles = 0;
   std::map<std::string, uint64_t> stalled_cycles_by_channel;  // "link (write)" -> cycles
   uint64_t stalled_cycles() const;
+  // With CycleSim::record_activity: {busy, stalled} cycles per bin of activity_bin_cycles.
+  uint64_t activity_bin_cycles = 0;
+  std::vector<std::array<uint64_t, 2>> activity;
 };
 
 // One blocked call in a deadlock report.
@@ -128,6 +132,9 @@ class CycleSim {
   double clock_mhz() const { return options_.clock_mhz; }
   void set_global_bytes_per_cycle(double bytes) { options_.global_bytes_per_cycle = bytes; }
   double estimated_fmax_mhz() const { return estimated_fmax_mhz_; }
+  // Keep each kernel's busy and stalled cycles over time, in bins of about bin_us (after
+  // attach: the clock is known then); KernelStats::activity.
+  void record_activity(double bin_us);
 
   // A host-side FIFO (a host pipe): the kernel sees `address` as its tf_channel*.
   void declare_host_pipe(const void* address, const std::string& name, int depth, bool host_writes);
@@ -233,6 +240,7 @@ class CycleSim {
   std::string host_blocked_on_;
   std::exception_ptr failure_;
   std::unique_ptr<struct CycleSimEvents> events_;
+  std::unique_ptr<ActivityTimeline> activity_;
   WaveRecorder waves_;
   std::map<std::string, int> counter_signals_;
 };

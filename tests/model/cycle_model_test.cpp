@@ -141,6 +141,38 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
   EXPECT_TRUE(sim.leftover_warnings().empty());
 }
 
+// The activity timeline holds every busy and stalled cycle the kernel statistics count, in bins
+// no later than the run's end.
+TEST(ProducerConsumer, TheActivityTimelineAccountsForEveryBusyAndStalledCycle) {
+  constexpr int n = 200;
+  const auto module = timed("producer_consumer.cl");
+  CycleSim sim(options());
+  sim.attach(module);
+  sim.record_activity(0.01);  // a few cycles per bin: many bins, each split exactly
+  int result = 0;
+  sim.run([&] {
+    sim.launch(
+        "producer", [&] { module->function<void(int)>("producer")(n); }, 0);
+    sim.launch(
+        "consumer", [&] { module->function<void(int*, int)>("consumer")(&result, n); }, 0);
+    sim.wait_kernels();
+  });
+  for (const KernelStats& k : sim.kernel_stats()) {
+    ASSERT_GT(k.activity_bin_cycles, 0u) << k.name;
+    uint64_t busy = 0, stalled = 0;
+    for (const auto& [b, s] : k.activity) {
+      EXPECT_LE(b + s, k.activity_bin_cycles) << k.name;
+      busy += b;
+      stalled += s;
+    }
+    EXPECT_EQ(busy, k.busy_cycles) << k.name;
+    EXPECT_EQ(stalled, k.stalled_cycles()) << k.name;
+    EXPECT_LE(k.activity.size() * k.activity_bin_cycles,
+              sim.cycles_since_start() + k.activity_bin_cycles)
+        << k.name;
+  }
+}
+
 TEST(ProducerConsumer, ValuesLeftInAChannelAreReported) {
   const auto module = timed("producer_consumer.cl", {{"LINK_DEPTH", "8"}});
   CycleSim sim(options());

@@ -25,7 +25,7 @@ report_test(estimate_kernel_file 0
   "--sections;summary,resources,loops,channels,source;--graphs;1"
   estimate tests/kernels/sdk/vector_channels.cl)
 report_test(run_channels_model 0
-  "--sections;summary,resources,loops,channels,timing-0,source;--graphs;1;--min-charts;4"
+  "--sections;summary,resources,loops,channels,timing-0,source;--graphs;1;--min-charts;6"
   run --design channels --target model ${nstlogo})
 # Frames of threefold render to show in the verify report.
 add_test(NAME report/render_frames_to_show

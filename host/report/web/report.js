@@ -203,6 +203,25 @@
       chart(s, { type: "bar", title: "kernel activity (cycles: busy / stalled on which channel / idle)",
                  data: { labels: kernels.map(k => k.name), datasets: datasets },
                  options: { indexAxis: "y", scales: { x: { stacked: true }, y: { stacked: true } } } });
+    // Kernel activity over modelled time: busy and stalled shares of each bin (the rest idle).
+    const active = kernels.filter(k => k.activity && k.activity.busy_cycles.length);
+    if (active.length) {
+      const a0 = active[0].activity;
+      const length = Math.max(...active.map(k => k.activity.busy_cycles.length));
+      const datasets = [];
+      active.forEach((k, i) => {
+        const colour = palette[i % palette.length];
+        const share = values => Array.from({ length: length }, (_, b) => 100 * (values[b] || 0) / k.activity.bin_cycles);
+        datasets.push({ label: k.name + " busy %", data: share(k.activity.busy_cycles), borderColor: colour,
+                        backgroundColor: colour, pointRadius: 0, borderWidth: 1.5 });
+        datasets.push({ label: k.name + " stalled %", data: share(k.activity.stalled_cycles), borderColor: colour,
+                        backgroundColor: colour, pointRadius: 0, borderWidth: 1, borderDash: [4, 3] });
+      });
+      chart(s, { type: "line", title: "kernel activity over modelled time (% of each " + fmt(a0.bin_us) + " us bin; the rest idle)",
+                 data: { labels: Array.from({ length: length }, (_, b) => fmt(b * a0.bin_us / 1e3, 2)), datasets: datasets },
+                 options: { scales: { x: { title: { display: true, text: "modelled ms" } },
+                                      y: { min: 0, max: 100 } } } });
+    }
     // Throughput over modelled time (the paper's Figure 6).
     const tl = t.timeline;
     if (tl && tl.start_us && tl.start_us.length) {
