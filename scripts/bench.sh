@@ -72,8 +72,8 @@ bounded_memory() {
 }
 bounded_memory "the software reference" 10000000 100000000 --design software
 echo
-# The cycle model runs at about 35 k input events per wall second: 10 M and 100 M events take
-# about 5 and 50 minutes. BENCH_MODEL_EVENTS="1000000 10000000" make bench is the quick check.
+# The cycle model runs at about 40-50 k input events per wall second: 10 M and 100 M events
+# take about 4 and 35 minutes. BENCH_MODEL_EVENTS="1000000 10000000" make bench is the quick check.
 read -r -a model_sizes <<<"${BENCH_MODEL_EVENTS:-10000000 100000000}"
 bounded_memory "the cycle model (channels design)" "${model_sizes[0]}" "${model_sizes[1]}" \
   --design channels --target model
