@@ -87,6 +87,18 @@ TEST_P(CountedLoop, TakesNTimesIIPlusLatencyPlusTheStraightLineLatency) {
 
 INSTANTIATE_TEST_SUITE_P(Iterations, CountedLoop, testing::Values(0, 1, 1000));
 
+// producer_consumer.cl's two kernels passing n values, launched together.
+void run_producer_consumer(CycleSim& sim, const NativeModule& module, int n) {
+  int result = 0;
+  sim.run([&] {
+    sim.launch(
+        "producer", [&] { module.function<void(int)>("producer")(n); }, 0);
+    sim.launch(
+        "consumer", [&] { module.function<void(int*, int)>("consumer")(&result, n); }, 0);
+    sim.wait_kernels();
+  });
+}
+
 TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
   constexpr int n = 200, depth = 4;
   const auto module = timed("producer_consumer.cl");
@@ -115,14 +127,7 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
 
   CycleSim sim(options());
   sim.attach(module);
-  int result = 0;
-  sim.run([&] {
-    sim.launch(
-        "producer", [&] { module->function<void(int)>("producer")(n); }, 0);
-    sim.launch(
-        "consumer", [&] { module->function<void(int*, int)>("consumer")(&result, n); }, 0);
-    sim.wait_kernels();
-  });
+  run_producer_consumer(sim, *module, n);
   const auto stats = sim.kernel_stats();
   std::printf(
       "[ figures  ] n %d, depth %d: producer stalled %llu cycles, consumer %llu (predicted "
@@ -149,14 +154,7 @@ TEST(ProducerConsumer, TheActivityTimelineAccountsForEveryBusyAndStalledCycle) {
   CycleSim sim(options());
   sim.attach(module);
   sim.record_activity(0.01);  // a few cycles per bin: many bins, each split exactly
-  int result = 0;
-  sim.run([&] {
-    sim.launch(
-        "producer", [&] { module->function<void(int)>("producer")(n); }, 0);
-    sim.launch(
-        "consumer", [&] { module->function<void(int*, int)>("consumer")(&result, n); }, 0);
-    sim.wait_kernels();
-  });
+  run_producer_consumer(sim, *module, n);
   for (const KernelStats& k : sim.kernel_stats()) {
     ASSERT_GT(k.activity_bin_cycles, 0u) << k.name;
     uint64_t busy = 0, stalled = 0;
