@@ -55,10 +55,10 @@ target_link_libraries(threefold_render PUBLIC threefold_stereo PNG::PNG fmt::fmt
 # HTML reports: the data as JSON in one self-contained page, the channel graph drawn by
 # Graphviz's library, Chart.js inlined (host/report/web, vendored by scripts/setup-deps.sh).
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
-add_library(threefold_report STATIC report/estimate_json.cpp report/deadlock_json.cpp
-            report/channel_graph_svg.cpp report/html_report.cpp)
+add_library(threefold_report STATIC report/estimate_json.cpp report/channel_graph_svg.cpp
+            report/html_report.cpp)
 target_include_directories(threefold_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(threefold_report PUBLIC threefold_model threefold_cycle nlohmann_json::nlohmann_json
+target_link_libraries(threefold_report PUBLIC threefold_model nlohmann_json::nlohmann_json
                       PRIVATE threefold_support PkgConfig::GVC fmt::fmt threefold_warnings)
 
 # The stereo scene simulator.
@@ -125,6 +125,7 @@ add_library(threefold_runner STATIC
   model_ir/ir_backend.cpp
   model_cycle/model_backend.cpp
   model_cycle/timing_report.cpp
+  model_cycle/deadlock_json.cpp
   model_cycle/throughput_timeline.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle

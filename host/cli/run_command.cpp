@@ -15,7 +15,7 @@
 #include "cli/zero_disparity_hint.hpp"
 #include "designs/design_runner.hpp"
 #include "io/stereo_source.hpp"
-#include "report/deadlock_json.hpp"
+#include "model_cycle/deadlock_json.hpp"
 #include "stereo/disparity_io.hpp"
 #include "stereo/evaluation.hpp"
 #include "stereo/stereo_recording.hpp"
@@ -230,7 +230,7 @@ void run(RunArgs& args) {
     progress.clear();
     if (!args.report.path.empty()) {
       nlohmann::json document = report_document();
-      document["deadlock"] = report::deadlock_json(e);
+      document["deadlock"] = model::deadlock_json(e);
       document["verdict"] = {{"text", "deadlock"}, {"ok", false}};
       write_report(args.report, document);
     }

@@ -19,7 +19,7 @@
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
 #include "pocl/sdk_pocl_backend.hpp"
-#include "report/deadlock_json.hpp"
+#include "model_cycle/deadlock_json.hpp"
 #include "report/estimate_json.hpp"
 #include "report/html_report.hpp"
 #include "runner/testbench_run.hpp"
@@ -143,7 +143,7 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       exit_with(VerifyStatus::deadlock);
     } catch (const model::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}", target, e.what());
-      if (!document.is_null()) document["deadlock"] = report::deadlock_json(e);
+      if (!document.is_null()) document["deadlock"] = model::deadlock_json(e);
       report_ending(target + ": deadlock", false);
       exit_with(VerifyStatus::deadlock);
     } catch (const model::RunawayError& e) {

@@ -1,12 +1,12 @@
-#include "report/deadlock_json.hpp"
+#include "model_cycle/deadlock_json.hpp"
 
 #include <nlohmann/json.hpp>
 
-namespace threefold::report {
+namespace threefold::model {
 
-nlohmann::json deadlock_json(const model::DeadlockError& deadlock) {
+nlohmann::json deadlock_json(const DeadlockError& deadlock) {
   nlohmann::json blocked = nlohmann::json::array();
-  for (const model::BlockedCall& b : deadlock.blocked())
+  for (const BlockedCall& b : deadlock.blocked())
     blocked.push_back({{"waiter", b.waiter},
                        {"operation", b.operation},
                        {"channel", b.channel},
@@ -22,4 +22,4 @@ nlohmann::json deadlock_json(const model::DeadlockError& deadlock) {
           {"cycle", deadlock.wait_for_loop()}};
 }
 
-}  // namespace threefold::report
+}  // namespace threefold::model
