@@ -133,19 +133,27 @@ std::string graph_dot(const ChannelGraphPicture& graph) {
   return dot + "}\n";
 }
 
-std::string render_svg(const std::string& dot) {
-  const std::unique_ptr<GVC_t, int (*)(GVC_t*)> context(gvContext(), gvFreeContext);
+// One Graphviz context for the process, never freed: Graphviz 2.42's text layout (its pango
+// plugin) caches the last font it measured, and a second context then reads the first one's
+// freed font name (a heap-use-after-free under AddressSanitizer, with two graphs in one report).
+GVC_t* graphviz_context() {
+  static GVC_t* const context = gvContext();
   if (!context) throw std::runtime_error("Graphviz: no context");
+  return context;
+}
+
+std::string render_svg(const std::string& dot) {
+  GVC_t* const context = graphviz_context();
   const std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> graph(agmemread(dot.c_str()), agclose);
   if (!graph) throw std::runtime_error("Graphviz could not read the channel graph");
-  if (gvLayout(context.get(), graph.get(), "dot") != 0)
+  if (gvLayout(context, graph.get(), "dot") != 0)
     throw std::runtime_error("Graphviz could not lay out the channel graph");
   char* data = nullptr;
   unsigned int length = 0;
-  const int rendered = gvRenderData(context.get(), graph.get(), "svg", &data, &length);
+  const int rendered = gvRenderData(context, graph.get(), "svg", &data, &length);
   std::string svg = rendered == 0 && data ? std::string(data, length) : std::string();
   if (data) gvFreeRenderData(data);
-  gvFreeLayout(context.get(), graph.get());
+  gvFreeLayout(context, graph.get());
   if (svg.empty()) throw std::runtime_error("Graphviz could not draw the channel graph as SVG");
   return svg.substr(std::min(svg.find("<svg"), svg.size()));
 }
