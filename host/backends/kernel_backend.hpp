@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cycle/cycle_sim.hpp"
+
 #include "runtime/work_item_executor.hpp"
 
 namespace threefold {
@@ -51,6 +53,9 @@ struct BackendResult {
   std::map<std::string, int> channel_max_fill;
   uint64_t cycles = 0;  // the cycle model only: cycles from the first launch to the end
   double clock_mhz = 0;
+  // The cycle model only: each kernel's busy, stalled and activity over time; each channel's fill.
+  std::vector<model::KernelStats> kernel_stats;
+  std::vector<model::ChannelStats> channel_stats;
 };
 
 // The host program's time, on the builds that model it (the cycle model): the program says

@@ -17,9 +17,10 @@
 #include "frontend/sdk_frontend.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "golden/sdk_golden_backend.hpp"
-#include "model_cycle/sdk_model_backend.hpp"
-#include "pocl/sdk_pocl_backend.hpp"
 #include "model_cycle/deadlock_json.hpp"
+#include "model_cycle/sdk_model_backend.hpp"
+#include "model_cycle/timing_report.hpp"
+#include "pocl/sdk_pocl_backend.hpp"
 #include "report/estimate_json.hpp"
 #include "report/html_report.hpp"
 #include "runner/testbench_run.hpp"
@@ -107,6 +108,23 @@ nlohmann::json testbench_report(const Testbench& tb, const model::SdkSource& sou
   return document;
 }
 
+// A testbench's model run as a timing report's JSON: its cycles, kernels and channels (a
+// testbench has no event stream: no rates, latencies or throughput timeline).
+nlohmann::json testbench_timing_json(const Testbench& tb, const BackendResult& result) {
+  model::TimingReport timing;
+  timing.design = tb.kernel_files.front().stem().string();
+  timing.clock_mhz = result.clock_mhz;
+  timing.total_cycles = result.cycles;
+  timing.kernels = result.kernel_stats;
+  timing.channels = result.channel_stats;
+  nlohmann::json json = model::timing_report_json(timing);
+  for (const char* stream_figure :
+       {"display_rate_ev_per_s", "kernel_event_rate_ev_per_s", "input_events", "device_events",
+        "disparity_events", "timeline", "estimated_fmax_mhz", "board"})
+    json.erase(stream_figure);
+  return json;
+}
+
 }  // namespace
 
 void run_testbench_command(const TestbenchCommand& command, bool verify) {
@@ -160,17 +178,13 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
     if (!document.is_null()) {
       add_summary(document, target, run.execution_mode);
       if (target == "model") {
-        // Fills for the channel graph, in the shape of a timing report's channels.
-        nlohmann::json channels = nlohmann::json::array();
-        for (const auto& [channel, fill] : run.result.channel_max_fill)
-          channels.push_back({{"name", channel}, {"max_fill", fill}});
-        document["timings"] = nlohmann::json::array();
         add_summary(
             document, "modelled",
             fmt::format("{} cycles at {:.1f} MHz = {:.3f} us", run.result.cycles,
                         run.result.clock_mhz, double(run.result.cycles) / run.result.clock_mhz));
-        document["fills"] = {{"design", tb.kernel_files.front().stem().string()},
-                             {"channels", channels}};
+        document["timings"] = {
+            {{"label", command.testbench.filename().string() + " on the cycle model"},
+             {"timing", testbench_timing_json(tb, run.result)}}};
       }
     }
     // Only what does not depend on the machine is printed (wall times go to --json): the

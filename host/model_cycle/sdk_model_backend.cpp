@@ -16,6 +16,9 @@
 namespace threefold {
 namespace {
 
+// Testbench runs are short: fine bins, which widen (in pairs) as a run grows.
+constexpr double activity_bin_us = 0.1;
+
 constexpr int host_pipe_depth = 16;
 
 struct Invocation {
@@ -107,6 +110,7 @@ class SdkModelBackend final : public KernelBackend {
                        s.operation.find("read") != std::string::npos ? "read" : "write", s.location,
                        s.argument});
     sim.attach_sdk(native_->object, sites, model::display_kernel_name);
+    sim.record_activity(activity_bin_us);
     native_->bind(model::CycleSim::channel_entry, model_work_item, model_barrier);
     native_->bind_checks(tf_rt_bounds_check, tf_rt_division_check);
     std::vector<runtime::AccessSite> access_sites;
@@ -163,6 +167,8 @@ class SdkModelBackend final : public KernelBackend {
     result.warnings = sim.leftover_warnings();
     result.cycles = sim.cycles_since_start();
     result.clock_mhz = sim.clock_mhz();
+    result.kernel_stats = sim.kernel_stats();
+    result.channel_stats = sim.channel_stats();
     return result;
   }
 

@@ -122,8 +122,7 @@ void add_channel_graphs(nlohmann::json& document) {
   nlohmann::json graphs = nlohmann::json::array();
   for (const auto& estimate : estimates) {
     const std::string design = estimate.at("design").get<std::string>();
-    // A testbench's model run has only fills ("fills", in the shape of a timing's channels).
-    nlohmann::json timing = document.value("fills", nlohmann::json(nullptr));
+    nlohmann::json timing = nullptr;
     for (const auto& t : timings)
       if (t.at("timing").value("design", "") == design) {
         timing = t.at("timing");

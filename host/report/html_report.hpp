@@ -28,8 +28,8 @@ nlohmann::json kernel_sources(const nlohmann::json& estimates,
                               const std::vector<std::filesystem::path>& files);
 
 // "graphs": per estimate of the document, its channel graph as inline SVG ("svg"; "error" when
-// Graphviz cannot draw it), with the fills and stalls of the timing of the same design and, when
-// there is one estimate, the document's deadlock.
+// Graphviz cannot draw it), with the fills and stalls of the timing of the same design (its
+// "design" names the estimate's) and, when there is one estimate, the document's deadlock.
 void add_channel_graphs(nlohmann::json& document);
 
 // A PNG as base64 for "images".

@@ -43,6 +43,10 @@ report_test(depths_channels 0
   "--sections;summary,depths,channels,timing-0;--graphs;1;--min-charts;5"
   depths --design channels --limit-events 20000 --max-depth 64
   ${CMAKE_BINARY_DIR}/scene/left.dat ${CMAKE_BINARY_DIR}/scene/right.dat)
+# A testbench on three builds: the model's kernel activity and channel occupancy charted.
+report_test(testbench_compute_units 0
+  "--sections;summary,timing-0,channels,source;--graphs;1;--min-charts;3"
+  verify --testbench tests/testbenches/compute_units.yaml)
 # A run that ends in a deadlock still writes its report, with the wait-for cycle drawn in red.
 report_test(testbench_deadlock 4
   "--sections;summary,deadlock,channels,source;--graphs;1;--wait-for-edges;2"

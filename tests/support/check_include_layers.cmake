@@ -2,7 +2,8 @@
 # from its own layer or below. Fails listing every upward include (file, the include, both
 # layers). Folders not listed (the kernels' headers, tests) are not checked.
 set(layers
-  "support=0" "io=1" "stereo=2" "sim=2" "frontend=3" "estimator=4" "native=5" "runtime=5"
+  "support=0" "io=1" "stereo=2" "sim=2" "render=3" "frontend=3" "estimator=4" "native=5"
+  "runtime=5" "report=5"
   "cycle=6" "backends=7" "golden=7" "pocl=7" "model_ir=7" "model_cycle=7"
   "designs=8" "file=8" "runner=8" "cli=9" "cosim=9")
 foreach(entry ${layers})

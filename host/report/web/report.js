@@ -171,14 +171,15 @@
     const t = entry.timing;
     const id = "timing-" + index;
     const s = section(id, "Timing: " + entry.label);
-    s.append(table(["", ""], [
-      ["clock", fmt(t.clock_mhz, 1) + " MHz (estimated fmax " + fmt(t.estimated_fmax_mhz, 1) + " MHz)"],
-      ["modelled time", fmt(t.modelled_s * 1e3, 3) + " ms (" + fmt(t.total_cycles) + " cycles)"],
-      ["display rate", rate(t.display_rate_ev_per_s) + " disparity events"],
-      ["kernel-only input rate", rate(t.kernel_event_rate_ev_per_s)],
-      ["events", fmt(t.input_events) + " in, " + fmt(t.device_events) + " on the device, " +
-                 fmt(t.disparity_events) + " disparity"],
-    ].map(([a, b]) => ({ cells: [a, b] })), { class: "summary" }));
+    // A testbench's run has no event stream: only its clock, cycles, kernels and channels.
+    const rows = [["clock", fmt(t.clock_mhz, 1) + " MHz" + (t.estimated_fmax_mhz ? " (estimated fmax " + fmt(t.estimated_fmax_mhz, 1) + " MHz)" : "")],
+                  ["modelled time", fmt(t.modelled_s * 1e3, 3) + " ms (" + fmt(t.total_cycles) + " cycles)"]];
+    if ("display_rate_ev_per_s" in t)
+      rows.push(["display rate", rate(t.display_rate_ev_per_s) + " disparity events"],
+                ["kernel-only input rate", rate(t.kernel_event_rate_ev_per_s)],
+                ["events", fmt(t.input_events) + " in, " + fmt(t.device_events) + " on the device, " +
+                           fmt(t.disparity_events) + " disparity"]);
+    s.append(table(["", ""], rows.map(([a, b]) => ({ cells: [a, b] })), { class: "summary" }));
     if (t.latency_us)
       chart(s, { type: "bar", title: "latency from input event to disparity event (us)",
                  data: { labels: ["p50", "p99", "max"],
