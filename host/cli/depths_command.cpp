@@ -151,6 +151,13 @@ void run_depths(DepthsArgs& args) {
              with_commas(recording.events.size()), depths.size(), depths.size() == 1 ? "" : "s");
   if (depths.empty()) {
     fmt::print("  the design has no channels\n");
+    if (!args.report.path.empty()) {
+      nlohmann::json document =
+          seed_design_report("depths", "threefold depths: " + args.spec.design, {args.spec.design},
+                             args.spec.config.defines());
+      add_summary(document, "design", args.spec.design + " (no channels: nothing to size)");
+      write_report(args.report, document);
+    }
     return;
   }
   fmt::print("  as declared: {} cycles ({:.3f} ms modelled)\n", declared.timing->total_cycles,

@@ -167,6 +167,23 @@ void run_software_streamed(RunArgs& args) {
              format_rate(double(r.counts.input_events) / r.wall_s));
   fmt::print("  peak memory        {:.1f} MiB (maximum resident set of this process)\n",
              peak_resident_mib());
+  if (!args.report.path.empty()) {
+    // The CPU reference has no kernels: no estimate, graph or timing, only what it did.
+    nlohmann::json document =
+        seed_design_report("run", "threefold run: the software reference", {"software"}, {});
+    add_summary(document, "design", "software (the CPU reference)");
+    add_summary(document, "recording", recording_names(args.inputs));
+    add_summary(
+        document, "events",
+        fmt::format("{} in, {} aggregated, {} disparity", with_commas(r.counts.input_events),
+                    with_commas(r.counts.aggregated_events),
+                    with_commas(r.counts.disparity_events)));
+    add_summary(document, "speed",
+                format_rate(double(r.counts.input_events) / r.wall_s) +
+                    " input events per wall second on this machine");
+    document["verdict"] = {{"text", "ran to the end"}, {"ok", true}};
+    write_report(args.report, document);
+  }
 }
 
 void run(RunArgs& args) {

@@ -171,6 +171,8 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       exit_with(VerifyStatus::timeout);
     } catch (const runtime::TimeoutError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
+      if (!document.is_null()) add_summary(document, target + ": timeout", e.what());
+      report_ending(target + ": timeout", false);
       std::fflush(stdout);
       std::_Exit(int(VerifyStatus::timeout));  // a spinning kernel thread cannot be joined
     }

@@ -27,6 +27,8 @@ report_test(estimate_kernel_file 0
 report_test(run_channels_model 0
   "--sections;summary,resources,loops,channels,timing-0,source;--graphs;1;--min-charts;6"
   run --design channels --target model ${nstlogo})
+# The CPU reference has no kernels: a report of what it did, still written.
+report_test(run_software_reference 0 "--sections;summary" run --design software ${nstlogo})
 # Frames of threefold render to show in the verify report.
 add_test(NAME report/render_frames_to_show
          COMMAND $<TARGET_FILE:threefold> render tests/data/cli/eval_disparities_whole.csv
