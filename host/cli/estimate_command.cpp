@@ -94,8 +94,7 @@ void print_design(const DesignEstimate& d, bool brief) {
 }
 
 void print_paper_comparison(const std::vector<DesignEstimate>& estimates) {
-  std::ifstream in(model::model_data_dir() / "paper_table1.json");
-  const auto paper = nlohmann::json::parse(in);
+  const nlohmann::json paper = paper_table1_json();
   fmt::print("\nagainst the paper's Table 1 (whole design, board infrastructure included)\n");
   fmt::print("  {:<9} {:>23} {:>23} {:>23} {:>23} {:>7}\n", "design", "ALMs est/paper/ratio",
              "registers", "memory bits (Mb)", "M20K x 20 Kb (Mb)", "DSPs");

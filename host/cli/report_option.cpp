@@ -68,6 +68,12 @@ nlohmann::json seed_design_report(const std::string& kind, const std::string& ti
   return document;
 }
 
+std::string joined_paths(const std::vector<std::filesystem::path>& paths) {
+  std::string joined;
+  for (const auto& path : paths) joined += (joined.empty() ? "" : " ") + path.string();
+  return joined;
+}
+
 void add_summary(nlohmann::json& document, const std::string& label, const std::string& value) {
   document["summary"].push_back(nlohmann::json::array({label, value}));
 }

@@ -32,6 +32,9 @@ nlohmann::json seed_design_report(const std::string& kind, const std::string& ti
                                   const std::vector<std::string>& designs,
                                   const std::map<std::string, std::string>& defines);
 
+// The paths, space-separated (a summary's "recording").
+std::string joined_paths(const std::vector<std::filesystem::path>& paths);
+
 // One [label, value] row of the document's "summary".
 void add_summary(nlohmann::json& document, const std::string& label, const std::string& value);
 

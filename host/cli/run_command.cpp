@@ -24,12 +24,6 @@
 namespace threefold::cli {
 namespace {
 
-std::string recording_names(const std::vector<std::filesystem::path>& inputs) {
-  std::string names;
-  for (const auto& input : inputs) names += (names.empty() ? "" : " ") + input.string();
-  return names;
-}
-
 struct RunArgs {
   std::vector<std::filesystem::path> inputs;
   std::string target = "golden";
@@ -172,7 +166,7 @@ void run_software_streamed(RunArgs& args) {
     nlohmann::json document =
         seed_design_report("run", "threefold run: the software reference", {"software"}, {});
     add_summary(document, "design", "software (the CPU reference)");
-    add_summary(document, "recording", recording_names(args.inputs));
+    add_summary(document, "recording", joined_paths(args.inputs));
     add_summary(
         document, "events",
         fmt::format("{} in, {} aggregated, {} disparity", with_commas(r.counts.input_events),
@@ -237,7 +231,7 @@ void run(RunArgs& args) {
         {args.spec.design}, args.spec.config.defines());
     add_summary(document, "design", args.spec.design);
     add_summary(document, "target", args.target);
-    add_summary(document, "recording", recording_names(args.inputs));
+    add_summary(document, "recording", joined_paths(args.inputs));
     return document;
   };
   RunOutcome outcome;

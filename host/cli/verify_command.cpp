@@ -16,7 +16,6 @@
 #include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
-#include "estimator/cost_model.hpp"
 #include "runner/verdict.hpp"
 #include "stereo/evaluation.hpp"
 
@@ -87,8 +86,7 @@ std::optional<bool> print_paper_comparison(const std::vector<Row>& rows) {
   for (const Row& row : rows)
     if (row.timing) modelled[row.design] = row.timing->display_rate();
   if (modelled.empty()) return std::nullopt;
-  std::ifstream in(model::model_data_dir() / "paper_table1.json");
-  const auto paper = nlohmann::json::parse(in).at("designs");
+  const nlohmann::json paper = paper_table1_json().at("designs");
   fmt::print("modelled display rate beside the paper's Table 1 (disparity events per second):\n");
   fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", "design", "model", "/ simple", "paper",
              "/ simple");
@@ -238,9 +236,7 @@ void run_verify(VerifyArgs& args) {
     nlohmann::json document =
         seed_design_report("verify", fmt::format("threefold verify: {}", fmt::join(designs, ", ")),
                            designs, args.spec.config.defines());
-    std::string files;
-    for (const auto& input : args.inputs) files += (files.empty() ? "" : " ") + input.string();
-    add_summary(document, "recording", files);
+    add_summary(document, "recording", joined_paths(args.inputs));
     add_summary(document, "input events", with_commas(recording.events.size()));
     add_summary(document, "designs", fmt::format("{}", fmt::join(designs, ", ")));
     add_summary(document, "targets", fmt::format("{}", fmt::join(args.targets, ", ")));
