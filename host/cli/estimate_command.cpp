@@ -162,8 +162,9 @@ void run_kernel_file_estimate(const EstimateArgs& args) {
   if (errors > 0) {
     fmt::print(stderr,
                "estimate: {} error{} in {} (what threefold check reports, and aoc or the "
-               "model would refuse): nothing priced\n",
-               errors, errors == 1 ? "" : "s", args.kernel_file.string());
+               "model would refuse): nothing priced{}\n",
+               errors, errors == 1 ? "" : "s", args.kernel_file.string(),
+               args.report.path.empty() ? "" : ", no report written");
     throw ExitStatus{1};
   }
   const DesignEstimate estimate =
