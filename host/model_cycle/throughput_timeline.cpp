@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "cycle/merge_bin_pairs.hpp"
+
 namespace threefold::model {
 
 ThroughputTimeline::ThroughputTimeline(double bin_us, size_t max_bins)
@@ -10,7 +12,7 @@ ThroughputTimeline::ThroughputTimeline(double bin_us, size_t max_bins)
     throw std::invalid_argument("throughput timeline: bin width must be positive, 2 bins or more");
 }
 
-std::pair<uint64_t, uint64_t>& ThroughputTimeline::counts(double t_us) {
+std::array<uint64_t, 2>& ThroughputTimeline::counts(double t_us) {
   auto bin = size_t(t_us / bin_us_);
   while (bin >= max_bins_) {
     widen();
@@ -21,15 +23,7 @@ std::pair<uint64_t, uint64_t>& ThroughputTimeline::counts(double t_us) {
 }
 
 void ThroughputTimeline::widen() {
-  for (size_t i = 0; i < counts_.size(); i += 2) {
-    auto merged = counts_[i];
-    if (i + 1 < counts_.size()) {
-      merged.first += counts_[i + 1].first;
-      merged.second += counts_[i + 1].second;
-    }
-    counts_[i / 2] = merged;
-  }
-  counts_.resize((counts_.size() + 1) / 2);
+  merge_bin_pairs(counts_);
   bin_us_ *= 2;
 }
 
@@ -37,7 +31,7 @@ std::vector<TimelineBin> ThroughputTimeline::bins() const {
   std::vector<TimelineBin> out;
   out.reserve(counts_.size());
   for (size_t i = 0; i < counts_.size(); ++i)
-    out.push_back({double(i) * bin_us_, counts_[i].first, counts_[i].second});
+    out.push_back({double(i) * bin_us_, counts_[i][input], counts_[i][disparity]});
   return out;
 }
 

@@ -2,8 +2,8 @@
 // Input and disparity events per bin of modelled time, in bounded memory: when a run outgrows
 // max_bins, neighbouring bins merge in pairs and the bin width doubles, so a stream of any length
 // keeps its whole timeline, at a coarser step the longer it runs.
+#include <array>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "model_cycle/timing_report.hpp"
@@ -16,8 +16,8 @@ class ThroughputTimeline {
   static constexpr size_t default_max_bins = 16384;
   explicit ThroughputTimeline(double bin_us, size_t max_bins = default_max_bins);
 
-  void add_input(double t_us, uint64_t events) { counts(t_us).first += events; }
-  void add_disparity(double t_us) { ++counts(t_us).second; }
+  void add_input(double t_us, uint64_t events) { counts(t_us)[input] += events; }
+  void add_disparity(double t_us) { ++counts(t_us)[disparity]; }
 
   double bin_us() const { return bin_us_; }
   double requested_bin_us() const { return requested_bin_us_; }
@@ -25,12 +25,13 @@ class ThroughputTimeline {
   std::vector<TimelineBin> bins() const;
 
  private:
-  std::pair<uint64_t, uint64_t>& counts(double t_us);
+  enum Count { input = 0, disparity = 1 };
+  std::array<uint64_t, 2>& counts(double t_us);
   void widen();
 
   double requested_bin_us_, bin_us_;
   size_t max_bins_;
-  std::vector<std::pair<uint64_t, uint64_t>> counts_;  // input, disparity events per bin
+  std::vector<std::array<uint64_t, 2>> counts_;  // input, disparity events per bin
 };
 
 }  // namespace threefold::model

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cycle/merge_bin_pairs.hpp"
+
 namespace threefold::model {
 
 ActivityTimeline::ActivityTimeline(uint64_t bin_cycles, size_t max_bins)
@@ -32,17 +34,7 @@ const std::vector<std::array<uint64_t, 2>>& ActivityTimeline::bins(size_t kernel
 }
 
 void ActivityTimeline::widen() {
-  for (auto& bins : kernels_) {
-    for (size_t i = 0; i < bins.size(); i += 2) {
-      auto merged = bins[i];
-      if (i + 1 < bins.size()) {
-        merged[0] += bins[i + 1][0];
-        merged[1] += bins[i + 1][1];
-      }
-      bins[i / 2] = merged;
-    }
-    bins.resize((bins.size() + 1) / 2);
-  }
+  for (auto& bins : kernels_) merge_bin_pairs(bins);
   bin_cycles_ *= 2;
 }
 
