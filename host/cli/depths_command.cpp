@@ -66,19 +66,19 @@ nlohmann::json print_depths(const std::vector<model::ChannelDepths>& found,
 void record_trial(const std::map<std::string, int>& declared,
                   const std::map<std::string, int>& trial_depths, std::optional<uint64_t> cycles,
                   nlohmann::json& trials) {
+  const auto add = [&](const std::string& channel, int depth) {
+    trials.push_back({{"channel", channel},
+                      {"depth", depth},
+                      {"cycles", cycles ? nlohmann::json(*cycles) : nullptr}});
+  };
   bool any = false;
   for (const auto& [name, depth] : trial_depths)
     if (declared.count(name) && declared.at(name) != depth) {
-      trials.push_back({{"channel", name},
-                        {"depth", depth},
-                        {"cycles", cycles ? nlohmann::json(*cycles) : nullptr}});
+      add(name, depth);
       any = true;
     }
   if (!any)
-    for (const auto& [name, depth] : declared)
-      trials.push_back({{"channel", name},
-                        {"depth", depth},
-                        {"cycles", cycles ? nlohmann::json(*cycles) : nullptr}});
+    for (const auto& [name, depth] : declared) add(name, depth);
 }
 
 // The search's length depends on where each channel's answer lies, so no total: what is done,

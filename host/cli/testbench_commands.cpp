@@ -133,6 +133,7 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
   const model::SdkModule parsed = model::compile_sdk_source(source);
   testbench::check_against_program(tb, parsed.program);
   refuse_what_check_refuses(source);
+  // What the report will say (filled in as the runs go; written only with --report).
   nlohmann::json document;
   if (!command.report.path.empty()) document = testbench_report(tb, source, command, verify);
   // The report of a run that ends here: what ran, and how it ended.
@@ -155,30 +156,29 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
       run = testbench::run_testbench(tb, parsed.program, *backend, target);
     } catch (const runtime::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}\n", target, e.what());
-      if (!document.is_null())
-        document["deadlock"] = {{"text", e.what()}, {"blocked", nlohmann::json::array()}};
+      document["deadlock"] = {{"text", e.what()}, {"blocked", nlohmann::json::array()}};
       report_ending(target + ": deadlock", false);
       exit_with(VerifyStatus::deadlock);
     } catch (const model::DeadlockError& e) {
       fmt::print("{}: DEADLOCK\n{}", target, e.what());
-      if (!document.is_null()) document["deadlock"] = model::deadlock_json(e);
+      document["deadlock"] = model::deadlock_json(e);
       report_ending(target + ": deadlock", false);
       exit_with(VerifyStatus::deadlock);
     } catch (const model::RunawayError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
-      if (!document.is_null()) add_summary(document, target + ": timeout", e.what());
+      add_summary(document, target + ": timeout", e.what());
       report_ending(target + ": timeout", false);
       exit_with(VerifyStatus::timeout);
     } catch (const runtime::TimeoutError& e) {
       fmt::print("{}: TIMEOUT\n{}\n", target, e.what());
-      if (!document.is_null()) add_summary(document, target + ": timeout", e.what());
+      add_summary(document, target + ": timeout", e.what());
       report_ending(target + ": timeout", false);
       std::fflush(stdout);
       std::_Exit(int(VerifyStatus::timeout));  // a spinning kernel thread cannot be joined
     }
     fmt::print("{}: {}\n", target, run.execution_mode);
-    if (!document.is_null()) {
-      add_summary(document, target, run.execution_mode);
+    add_summary(document, target, run.execution_mode);
+    if (!command.report.path.empty()) {
       if (target == "model") {
         add_summary(
             document, "modelled",
@@ -223,8 +223,10 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
     fmt::print("wrote {} (buffer {}, {})\n", dump.file.string(), dump.buffer, runs.front().target);
   }
   const testbench::Verdict verdict = testbench::judge(tb, runs);
-  for (const std::string& difference : verdict.differences)
+  for (const std::string& difference : verdict.differences) {
     fmt::print("difference: {}\n", difference);
+    add_summary(document, "difference", difference);
+  }
   const bool identical = verdict.identical();
   json["identical"] = identical;
   if (!command.json.empty()) {
@@ -236,8 +238,6 @@ void run_testbench_command(const TestbenchCommand& command, bool verify) {
                                                fmt::join(command.targets, ", "),
                                                tb.expected.empty() ? "" : " and as expected")
                                  : std::string("verdict: DIFFERENCES (see above)"));
-  for (const std::string& difference : verdict.differences)
-    if (!document.is_null()) add_summary(document, "difference", difference);
   report_ending(
       identical ? fmt::format("{} bit-identical", fmt::join(command.targets, ", ")) : "DIFFERENCES",
       identical);
