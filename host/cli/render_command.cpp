@@ -119,7 +119,8 @@ class FrameWriter {
 
 // The level events of the software reference's level producer, with their times made
 // non-decreasing (an aggregate may be emitted after a younger one: it counts in the window of
-// the newest time seen so far), and the level the colour map ends at.
+// the newest time seen so far). The reference also matches disparities, which are dropped: it
+// has no aggregation-only mode, and a second copy of its canonical order would drift from it.
 std::vector<PixelEvent> reference_levels(const StereoRecording& recording,
                                          const StereoParams& params) {
   SoftwarePipeline pipeline(params);
