@@ -122,6 +122,7 @@ target_link_libraries(threefold_pocl PUBLIC threefold_designs OpenCL::OpenCL PRI
 # Every design on every build behind one call.
 add_library(threefold_runner STATIC
   designs/design_runner.cpp
+  designs/streaming_design.cpp
   model_ir/ir_backend.cpp
   model_cycle/model_backend.cpp
   model_cycle/timing_report.cpp
@@ -129,7 +130,7 @@ add_library(threefold_runner STATIC
   model_cycle/throughput_timeline.cpp
 )
 target_link_libraries(threefold_runner PUBLIC threefold_pocl threefold_designs threefold_model threefold_cycle
-                      PRIVATE threefold_warnings)
+                      threefold_sdk_backends PRIVATE threefold_warnings)
 
 # Users' kernel files behind the launch seam (backends/kernel_backend.hpp): golden and ir on the
 # thread runtime, the cycle model, PoCL.

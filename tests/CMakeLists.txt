@@ -319,7 +319,7 @@ function(testbench_golden name status)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
              host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units
-             dialect local_channel_groups local_channel_one_group hdl_function simd_scale)
+             dialect local_channel_groups local_channel_one_group hdl_function simd_scale builtins)
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
@@ -347,7 +347,7 @@ endfunction()
 foreach(name compute_units autorun_stage polling_consumer host_pipe_loopback ii_two
              vector_channels wait_between_launches ndrange_compute_units_reverse
              local_barrier_wg16 local_barrier_wg64 local_channel_one_group dialect hdl_function
-             simd_scale)
+             simd_scale builtins)
   testbench_pocl_golden(${name} 0 --targets golden,pocl --timeout 30)
 endforeach()
 # Refused on pocl, exit 1 with the reason: get_compute_id() in an NDRange launch; a kernel with

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cycle/cycle_sim.hpp"
+#include "cycle/latency_histogram.hpp"
 
 #include "runtime/work_item_executor.hpp"
 
@@ -45,6 +46,9 @@ struct HostStream {
   int value_bytes = 4;           // bytes per value
   std::vector<std::byte> input;  // host_writes: the values, back to back
   uint64_t count = 0;            // !host_writes: how many values the host reads at most
+  // !host_writes: the host stops reading after a value that starts with these bytes (a stream
+  // whose length only the kernels know, ended by a terminator); empty: it reads `count`.
+  std::vector<std::byte> end_prefix;
 };
 
 struct BackendResult {
@@ -56,6 +60,9 @@ struct BackendResult {
   // The cycle model only: each kernel's busy, stalled and activity over time; each channel's fill.
   std::vector<model::KernelStats> kernel_stats;
   std::vector<model::ChannelStats> channel_stats;
+  // The cycle model only: per stream the host read, each value's latency from the arrival of the
+  // input it derives from to the host reading it.
+  std::map<std::string, model::LatencyHistogram> stream_latency;
 };
 
 // The host program's time, on the builds that model it (the cycle model): the program says

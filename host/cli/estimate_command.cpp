@@ -11,6 +11,7 @@
 #include "cli/kernel_file_options.hpp"
 #include "cli/report_option.hpp"
 #include "cli/stereo_options.hpp"
+#include "designs/streaming_design.hpp"
 #include "estimator/design_estimate.hpp"
 #include "report/estimate_json.hpp"
 #include "report/html_report.hpp"
@@ -206,14 +207,16 @@ void run_estimate(const EstimateArgs& args) {
   warn_unused_design_defines(args.spec.config.extra_defines);
   std::vector<std::string> designs;
   if (args.design == "all")
-    designs = design_names();
+    designs = all_design_names();
   else
     designs = {args.design};
   std::vector<DesignEstimate> estimates;
   nlohmann::json json = nlohmann::json::array();
   for (const auto& design : designs) {
     estimates.push_back(
-        model::estimate_design(design, args.spec.config.defines(), args.cost_model));
+        design == streaming_design_name
+            ? estimate_streaming_design(args.spec.config, args.cost_model)
+            : model::estimate_design(design, args.spec.config.defines(), args.cost_model));
     print_design(estimates.back(), args.brief);
     fmt::print("\n");
     json.push_back(report::estimate_json(estimates.back()));
@@ -281,7 +284,7 @@ void add_estimate_command(CLI::App& app) {
       ->allow_extra_args(false)
       ->type_name("FILE");
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember(design_names({"all"})))
+      ->check(CLI::IsMember(all_design_names({"all"})))
       ->default_str("all");
   cmd->add_option("--cost-model", args->cost_model, "stratixv, unit, or a JSON file")
       ->default_str("stratixv");

@@ -341,7 +341,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   args->spec.design = "software";
   cmd->add_option("--design", args->spec.design, "Design to run")
-      ->check(CLI::IsMember(design_names({"software"})))
+      ->check(CLI::IsMember(all_design_names({"software"})))
       ->default_str("software");
   cmd->add_option("--target", args->target, "Build to run the design's kernels on")
       ->check(CLI::IsMember({"golden", "pocl", "model", "ir"}))

@@ -12,6 +12,12 @@ std::vector<std::string> design_names(std::initializer_list<const char*> extra) 
   return names;
 }
 
+std::vector<std::string> all_design_names(std::initializer_list<const char*> extra) {
+  std::vector<std::string> names = design_names(extra);
+  names.emplace_back("streaming");
+  return names;
+}
+
 std::string_view design_name(Design design) {
 #define THREEFOLD_DESIGN_CASE(name) \
   case Design::name:                \

@@ -27,6 +27,8 @@ std::optional<Design> parse_design(std::string_view name);
 // The seed designs' names in all_designs order, for every list that offers them (CLI choices,
 // test parameters); `extra` names go first ("software", "all").
 std::vector<std::string> design_names(std::initializer_list<const char*> extra = {});
+// The same followed by threefold's own designs beyond the seed's ("streaming").
+std::vector<std::string> all_design_names(std::initializer_list<const char*> extra = {});
 
 // Events per packet the host sends per invocation. The paper does not say; 2048 keeps a
 // packet's input at 24-32 KiB and its output under W*H*2 + 2048 events.

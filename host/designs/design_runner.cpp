@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "designs/streaming_design.hpp"
 #include "golden/golden_backend.hpp"
 #include "model_ir/ir_backend.hpp"
 #include "stereo/stereo_config.h"
@@ -70,6 +71,8 @@ RunOutcome run_design(const RunSpec& spec, std::span<const Event> events) {
 
 RunOutcome run_design_streamed(const RunSpec& spec, EventPackets& packets,
                                const DeviceTimeWindow& window, const DesignOutputs& outputs) {
+  if (spec.design == streaming_design_name)
+    return run_streaming_design(spec, packets, window, outputs);
   const auto design = parse_design(spec.design);
   if (!design) throw std::invalid_argument("unknown design '" + spec.design + "'");
   const PortableProgram program = portable_program(*design, spec.config);

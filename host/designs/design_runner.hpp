@@ -16,7 +16,7 @@ std::string_view target_name(Target target);
 std::optional<Target> parse_target(std::string_view name);
 
 struct RunSpec {
-  std::string design;  // "software" or a seed design
+  std::string design;  // "software", a seed design or "streaming"
   Target target = Target::golden;
   KernelConfig config;
   PoclMode pocl_mode = PoclMode::automatic;

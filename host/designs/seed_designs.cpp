@@ -227,8 +227,8 @@ std::vector<std::byte> int4_bytes(int32_t a, int32_t b, int32_t c, int32_t d) {
 // until the end packet.
 void hostpipes_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
   KernelBackend& backend = host.backend();
-  backend.bind_stream({"host_in", true, 16, {}, 0});
-  backend.bind_stream({"device_out", false, 16, {}, 0});
+  backend.bind_stream({"host_in", true, 16, {}, 0, {}});
+  backend.bind_stream({"device_out", false, 16, {}, 0, {}});
   host.launch(task("polarityAggregatorOpenCLPipe",
                    {pipe_arg("host_in"), pipe_arg("device_out"), int_arg(in.deadline_us())}));
   backend.spawn_host([&] {
@@ -297,7 +297,7 @@ DesignRun run_seed_design(Design design, KernelBackend& backend, EventPackets& p
                           const DesignOutputs& outputs) {
   const SeedDesign& definition = seed_design(design);
   DesignRun run;
-  run.design = design;
+  run.design = std::string(design_name(design));
   run.device_stage = std::string(definition.device_stage);
   run.canonical_order = definition.canonical_order;
   const auto start = std::chrono::steady_clock::now();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -138,23 +140,33 @@ class SdkModelBackend final : public KernelBackend {
             auto* fn = native_->object->function<void(void**)>(e->launch_symbol.c_str());
             sim.launch_autorun(model::display_kernel_name(e->function), [fn] { fn(nullptr); });
           }
+      const auto word_cycles =
+          uint64_t(std::llround(options_.host_pipe_ns_per_word * sim.clock_mhz() / 1e3));
       for (const HostStream& s : streams_) {
         void* address = stream_address(s.name);
         if (s.host_writes) {
-          sim.spawn_host([&sim, &s, address] {
+          sim.spawn_host([&sim, &s, address, word_cycles] {
             for (size_t at = 0; at + size_t(s.value_bytes) <= s.input.size();
-                 at += size_t(s.value_bytes))
+                 at += size_t(s.value_bytes)) {
+              if (word_cycles > 0) sim.wait_cycles(word_cycles);
               sim.host_write_bytes(address, s.input.data() + at, s.value_bytes, sim.now_cycles());
+            }
           });
         } else {
           // Drained as the kernels write; a stream that delivers fewer values than the host
           // reads leaves the host waiting, which the deadlock report names.
-          sim.spawn_host([&sim, &s, address, &result] {
+          sim.spawn_host([&sim, &s, address, &result, word_cycles] {
             std::vector<std::byte>& out = result.stream_outputs[s.name];
+            model::LatencyHistogram& latency = result.stream_latency[s.name];
             for (uint64_t got = 0; got < s.count; ++got) {
               const model::FifoEntry entry = sim.host_read(address);
+              if (word_cycles > 0) sim.wait_cycles(word_cycles);
               const auto* bytes = reinterpret_cast<const std::byte*>(entry.bytes);
               out.insert(out.end(), bytes, bytes + s.value_bytes);
+              if (!s.end_prefix.empty() && s.end_prefix.size() <= size_t(s.value_bytes) &&
+                  std::memcmp(bytes, s.end_prefix.data(), s.end_prefix.size()) == 0)
+                break;
+              latency.add(sim.now_cycles() - std::min(entry.origin_cycle, sim.now_cycles()));
             }
           });
         }

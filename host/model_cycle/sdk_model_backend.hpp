@@ -27,6 +27,9 @@ struct SdkModelOptions {
   double clock_mhz = 0;                  // 0: the estimated fmax
   std::map<std::string, int> depths;     // channel depth overrides by name ("ch[2]")
   uint64_t max_cycles = 0;               // 0: none; past it the run ends with RunawayError
+  // Host-pipe transfer time per value, each direction (the board profile's host_pipe_ns_per_word;
+  // 0: values move as fast as the pipe's FIFO takes them).
+  double host_pipe_ns_per_word = 0;
 };
 
 std::unique_ptr<KernelBackend> make_sdk_model_backend(const model::SdkSource& source,

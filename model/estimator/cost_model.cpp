@@ -72,6 +72,8 @@ CostModel CostModel::load(const std::filesystem::path& path) {
       j.at("memory_interface").value("registers_per_bank_port", 0.0);
   model.fifo_control_alms = j.at("fifo_control").value("alms", 0.0);
   model.fifo_control_registers = j.at("fifo_control").value("registers", 0.0);
+  if (j.contains("private_array_register_limit_bytes"))
+    model.private_array_register_limit_bytes = value_of(j, "private_array_register_limit_bytes");
   model.routing_ns_per_fanout_doubling = value_of(j, "routing_ns_per_fanout_doubling");
   model.register_setup_ns = value_of(j, "register_setup_ns");
   return model;

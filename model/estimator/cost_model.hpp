@@ -24,6 +24,8 @@ struct CostModel {
   double argument_alms_per_bit = 0, argument_registers_per_bit = 0;
   double memory_alms_per_bank_port = 0, memory_registers_per_bank_port = 0;
   double fifo_control_alms = 0, fifo_control_registers = 0;
+  // A dynamically indexed private array larger than this is an on-chip memory, not registers.
+  double private_array_register_limit_bytes = 64;
   double routing_ns_per_fanout_doubling = 0;
   double register_setup_ns = 0;
   const OperationCost& op(const std::string& name) const;

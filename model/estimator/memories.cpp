@@ -1,4 +1,6 @@
-// Local memories (memories.hpp), from the kernel's loads and stores of program-scope arrays, the
+// Local memories (memories.hpp), from the kernel's loads and stores of program-scope arrays and of
+// private arrays too large for registers (the SDK keeps a dynamically indexed private array in
+// registers only up to 64 bytes in a single-work-item kernel, model/data/*_costs.json), the
 // device's M20K shapes (model/data/device_*.json) and the cost model's port logic per bank and
 // port (model/data/*_costs.json).
 //
@@ -33,7 +35,8 @@ double m20k_blocks_for(uint64_t depth, int width, const Device& device) {
 
 namespace {
 
-using Sites = std::map<const llvm::GlobalVariable*, std::vector<const llvm::Instruction*>>;
+// Each memory's accesses, memories in the order of their first access (a stable order for reports).
+using Sites = std::vector<std::pair<const llvm::Value*, std::vector<const llvm::Instruction*>>>;
 
 // Accesses of one loop level that differ by constant offsets, loads apart from stores.
 struct Group {
@@ -43,19 +46,46 @@ struct Group {
 using GroupKey = std::pair<std::map<const llvm::Value*, int64_t>, bool>;
 using Levels = std::map<const llvm::Loop*, std::map<GroupKey, Group>>;
 
-Sites access_sites(const llvm::Function& f) {
+// The array type of an on-chip memory: a program-scope array, or a private array (an alloca the
+// HLS transforms left: one they could not promote to registers) above the register limit.
+llvm::Type* memory_type(const llvm::Value& object, const Analysis& a) {
+  if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(&object)) return global->getValueType();
+  if (auto* alloca = llvm::dyn_cast<llvm::AllocaInst>(&object)) {
+    llvm::Type* type = alloca->getAllocatedType();
+    if (!type->isArrayTy()) return nullptr;
+    const uint64_t bytes = a.layout.getTypeAllocSize(type).getFixedValue();
+    return double(bytes) > a.costs.private_array_register_limit_bytes ? type : nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool private_array_in_registers(const llvm::Value& object, const Analysis& a) {
+  auto* alloca = llvm::dyn_cast<llvm::AllocaInst>(&object);
+  return alloca && double(a.layout.getTypeAllocSize(alloca->getAllocatedType()).getFixedValue()) <=
+                       a.costs.private_array_register_limit_bytes;
+}
+
+namespace {
+
+Sites access_sites(const llvm::Function& f, const Analysis& a) {
   Sites sites;
+  std::map<const llvm::Value*, size_t> index;
   for (const llvm::BasicBlock& block : f)
     for (const llvm::Instruction& inst : block)
       if (auto access = memory_access(inst); access && access->local)
-        if (auto* global = llvm::dyn_cast<llvm::GlobalVariable>(access->object))
-          sites[global].push_back(&inst);
+        if (memory_type(*access->object, a)) {
+          auto [it, added] = index.try_emplace(access->object, sites.size());
+          if (added) sites.push_back({access->object, {}});
+          sites[it->second].second.push_back(&inst);
+        }
   return sites;
 }
 
 // Words (over every array dimension) and the width of one element.
-void set_shape(const llvm::GlobalVariable& global, const Analysis& a, MemoryEstimate& m) {
-  llvm::Type* type = global.getValueType();
+void set_shape(const llvm::Value& object, const Analysis& a, MemoryEstimate& m) {
+  llvm::Type* type = memory_type(object, a);
   uint64_t words = 1;
   while (auto* array = llvm::dyn_cast<llvm::ArrayType>(type)) {
     words *= array->getNumElements();
@@ -122,12 +152,12 @@ void set_cost(const Analysis& a, MemoryEstimate& m) {
   m.resources.registers = a.costs.memory_registers_per_bank_port * m.banks * m.replicates * ports;
 }
 
-MemoryEstimate estimate_memory(const llvm::GlobalVariable& global,
+MemoryEstimate estimate_memory(const llvm::Value& object,
                                const std::vector<const llvm::Instruction*>& sites,
                                const llvm::LoopInfo& loops, const Analysis& a) {
   MemoryEstimate m;
-  m.name = global.getName().str();
-  set_shape(global, a, m);
+  m.name = object.getName().str();
+  set_shape(object, a, m);
   const Levels levels = group_accesses(sites, loops);
   const size_t banks = banks_of(levels);
   m.banks = int(banks);
@@ -142,8 +172,8 @@ MemoryEstimate estimate_memory(const llvm::GlobalVariable& global,
 std::vector<MemoryEstimate> estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
                                               const Analysis& a) {
   std::vector<MemoryEstimate> memories;
-  for (const auto& [global, list] : access_sites(f))
-    memories.push_back(estimate_memory(*global, list, loops, a));
+  for (const auto& [object, list] : access_sites(f, a))
+    memories.push_back(estimate_memory(*object, list, loops, a));
   return memories;
 }
 

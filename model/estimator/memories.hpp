@@ -11,6 +11,7 @@
 namespace llvm {
 class Function;
 class LoopInfo;
+class Value;
 }  // namespace llvm
 
 namespace threefold::model::detail {
@@ -18,7 +19,11 @@ namespace threefold::model::detail {
 // Fewest M20K blocks for depth x width over the device's shapes (also a channel's FIFO).
 double m20k_blocks_for(uint64_t depth, int width, const Device& device);
 
-// One estimate per on-chip memory `f` touches (ordered by the address of its IR global).
+// A private array the SDK keeps in registers: an alloca within the register limit (its
+// read-modify-write is a register's feedback, not a memory's).
+bool private_array_in_registers(const llvm::Value& object, const Analysis& a);
+
+// One estimate per on-chip memory `f` touches (in the order of its first access).
 std::vector<MemoryEstimate> estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
                                               const Analysis& a);
 

@@ -18,6 +18,7 @@
 
 #include "estimator/ir_facts.hpp"
 #include "estimator/ir_queries.hpp"
+#include "estimator/memories.hpp"
 #include "frontend/debug_location.hpp"
 #include "frontend/sdk_hls.hpp"
 
@@ -149,10 +150,12 @@ void limit_by_memory_pairs(const llvm::Value* object,
 }
 
 void limit_by_memory(const llvm::Loop& loop, const LevelSchedule& s, llvm::ScalarEvolution& se,
-                     const llvm::Function& f, IiLimit& limit) {
+                     const llvm::Function& f, const Analysis& a, IiLimit& limit) {
   std::map<const llvm::Value*, std::vector<const llvm::Instruction*>> accesses;
   for (const llvm::Instruction* inst : s.order)
-    if (auto access = memory_access(*inst)) accesses[access->object].push_back(inst);
+    if (auto access = memory_access(*inst);
+        access && !private_array_in_registers(*access->object, a))
+      accesses[access->object].push_back(inst);
   for (const auto& [object, list] : accesses)
     if (may_carry_through_memory(list, loop, se)) limit_by_memory_pairs(object, list, s, f, limit);
 }
@@ -189,7 +192,7 @@ IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
                             llvm::ScalarEvolution& se, const llvm::Function& f, const Analysis& a) {
   IiLimit limit;
   limit_by_registers(loop, s, a, limit);
-  limit_by_memory(loop, s, se, f, limit);
+  limit_by_memory(loop, s, se, f, a, limit);
   limit_by_pragma(loop, limit);
   if (has_channel_operation(s) && limit.ii == 1)
     limit.reason += "; channel operations may stall it";

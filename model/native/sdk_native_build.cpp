@@ -317,6 +317,9 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   define_channel_storage(module, m.program);
   retarget_to_host(module);
   link_builtins(module);
+  // The library's functions are spir_func: a call through another calling convention is
+  // undefined, and the optimiser drops it (a kernel calling abs() never returned).
+  retarget_to_host(module);
   check_resolved(module);
   run_pass_pipeline(module, "default<O2>");
 

@@ -1,7 +1,7 @@
 #pragma once
-// The YAML reading the testbench-file sections share (private to the reader): map entries with
-// their key paths and lines, scalars, numbers and booleans, each failing with a TestbenchError
-// that names the file, line and key.
+// The YAML reading the testbench-file sections share, and the sweep file's reader with them:
+// map entries with their key paths and lines, scalars, numbers and booleans, each failing with a
+// TestbenchError that names the file, line and key.
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -13,6 +13,11 @@
 #include "file/testbench_file.hpp"
 
 namespace threefold::testbench::detail {
+
+// The file's one YAML document; TestbenchError for a syntax error (FILE:LINE:COL), an empty
+// file ("empty file (LEAST)") or more than one document ("KIND file holds one YAML document").
+YAML::Node load_single_document(const std::filesystem::path& path, const std::string& least,
+                                const std::string& kind);
 
 // "a map", "a list", "nothing", "'text'"
 std::string describe(const YAML::Node& node);

@@ -41,7 +41,6 @@
 #include "file/testbench_file.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -417,87 +416,12 @@ Testbench read_document(const Reader& r, const YAML::Node& root) {
   return tb;
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
-  if (!file)
-    throw TestbenchError(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
-  std::string text;
-  char block[1 << 16];
-  size_t n = 0;
-  while ((n = std::fread(block, 1, sizeof block, file.get())) > 0) text.append(block, n);
-  if (std::ferror(file.get()))
-    throw TestbenchError(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
-  return text;
-}
-
-// Where each document's first node is, for the first two documents at most. yaml-cpp 0.7's
-// LoadAll loops for ever on some malformed inputs, allocating until the process dies (its parser
-// keeps reporting a document it does not consume; jbeder/yaml-cpp#1319, found by fuzz_testbench):
-// its parser, asked no more than twice, cannot.
-class DocumentPlaces final : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> first_nodes;
-
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    first_nodes.push_back(mark);
-    node_seen_ = false;
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    node(mark);
-  }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    node(mark);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    node(mark);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void node(const YAML::Mark& mark) {
-    if (!node_seen_ && !first_nodes.empty()) first_nodes.back() = mark;
-    node_seen_ = true;
-  }
-  bool node_seen_ = false;
-};
-
-std::vector<YAML::Mark> first_two_documents(const std::string& text) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentPlaces places;
-  for (int document = 0; document < 2 && parser.HandleNextDocument(places); ++document) {
-  }
-  return places.first_nodes;
-}
-
 }  // namespace
 
 Testbench read_testbench(const std::filesystem::path& path) {
-  const std::string text = read_text(path);
-  std::vector<YAML::Mark> documents;
-  YAML::Node document;
-  try {
-    documents = first_two_documents(text);
-    if (documents.size() == 1) document = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw TestbenchError(fmt::format("{}:{}:{}: error: {}", path.string(), e.mark.line + 1,
-                                     e.mark.column + 1, e.msg));
-  }
-  const Reader reader(path);
-  if (documents.empty())
-    fail(YamlPlace{path, 1, ""}, "empty file (a testbench names at least its kernel: FILE)");
-  if (documents.size() > 1)
-    fail(YamlPlace{path, documents[1].line + 1, ""},
-         "a testbench file holds one YAML document, this one has more");
-  return read_document(reader, document);
+  const YAML::Node document = detail::load_single_document(
+      path, "a testbench names at least its kernel: FILE", "a testbench");
+  return read_document(detail::Reader(path), document);
 }
 
 }  // namespace threefold::testbench

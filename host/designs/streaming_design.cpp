@@ -1,0 +1,216 @@
+#include "designs/streaming_design.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "cycle/board_profile.hpp"
+#include "frontend/sdk_hls.hpp"
+#include "golden/sdk_golden_backend.hpp"
+#include "model_cycle/sdk_model_backend.hpp"
+#include "pocl/sdk_pocl_backend.hpp"
+#include "stereo/stereo_config.h"
+#include "support/source_paths.hpp"
+
+namespace threefold {
+namespace {
+
+// Golden, ir and pocl: a run still going after this is a timeout (a hang, not a slow run: the
+// bundled scene takes seconds).
+constexpr std::chrono::minutes thread_build_timeout{30};
+
+constexpr int event_bytes = 4 * sizeof(int32_t);
+
+void put_int4(std::vector<std::byte>& into, int32_t a, int32_t b, int32_t c, int32_t d) {
+  const int32_t v[4] = {a, b, c, d};
+  const size_t at = into.size();
+  into.resize(at + sizeof v);
+  std::memcpy(into.data() + at, v, sizeof v);
+}
+
+KernelArg pipe_arg(const char* name) {
+  KernelArg arg;
+  arg.kind = KernelArg::Kind::host_pipe;
+  arg.name = name;
+  return arg;
+}
+
+KernelArg int_arg(int32_t value) {
+  KernelArg arg;
+  arg.value.resize(sizeof value);
+  std::memcpy(arg.value.data(), &value, sizeof value);
+  return arg;
+}
+
+KernelLaunch task(std::string kernel, std::vector<KernelArg> args, int queue) {
+  KernelLaunch launch;
+  launch.kernel = std::move(kernel);
+  launch.args = std::move(args);
+  launch.queue = queue;
+  return launch;
+}
+
+std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::SdkSource& source) {
+  switch (spec.target) {
+    case Target::golden:
+      return make_sdk_thread_backend(source, false, thread_build_timeout);
+    case Target::ir:
+      return make_sdk_thread_backend(source, true, thread_build_timeout);
+    case Target::pocl:
+      return make_sdk_pocl_backend(source, thread_build_timeout);
+    case Target::model: {
+      model::BoardProfile board = model::BoardProfile::load(spec.model.board);
+      for (const std::string& assignment : spec.model.board_overrides)
+        board.override_with(assignment);
+      SdkModelOptions options;
+      options.clock_mhz = spec.model.clock_mhz;
+      options.depths = spec.model.depths;
+      options.host_pipe_ns_per_word = board["host_pipe_ns_per_word"];
+      return make_sdk_model_backend(source, options);
+    }
+  }
+  throw std::logic_error("unknown target");
+}
+
+model::TimingReport timing_report(const RunSpec& spec, const BackendResult& result,
+                                  const DesignRun& run) {
+  model::TimingReport r;
+  r.design = std::string(streaming_design_name);
+  r.board = model::BoardProfile::load(spec.model.board).name;
+  r.clock_mhz = result.clock_mhz;
+  r.estimated_fmax_mhz = spec.model.clock_mhz > 0 ? 0 : result.clock_mhz;
+  r.total_cycles = result.cycles;
+  r.input_events = run.counts.input_events;
+  r.device_events = run.counts.disparity_events;
+  r.disparity_events = run.counts.disparity_events;
+  r.kernels = result.kernel_stats;
+  r.channels = result.channel_stats;
+  // Every kernel runs for the whole stream: the kernels are active from the first cycle.
+  r.kernel_active_cycles = result.cycles;
+  if (auto it = result.stream_latency.find("disparities_out");
+      it != result.stream_latency.end() && it->second.count() > 0) {
+    r.latency_p50_cycles = it->second.quantile_cycles(0.50);
+    r.latency_p99_cycles = it->second.quantile_cycles(0.99);
+    r.latency_max_cycles = it->second.max_cycles();
+  }
+  r.warnings = result.warnings;
+  return r;
+}
+
+}  // namespace
+
+model::SdkSource streaming_source(const KernelConfig& config) {
+  model::SdkSource source;
+  const auto kernels = threefold_source_dir() / "kernels";
+  source.file = kernels / streaming_kernel_file;
+  source.include_dirs = {kernels};
+  const StereoParams& p = config.params;
+  source.defines = {{"IMG_W", std::to_string(p.width)},
+                    {"IMG_H", std::to_string(p.height)},
+                    {"DEADLINE_US", std::to_string(p.deadline_us)},
+                    {"BLOCK_RADIUS", std::to_string(p.block_radius)},
+                    {"NUM_DISPARITIES", std::to_string(p.disparities)}};
+  for (const auto& [name, value] : config.extra_defines) source.defines[name] = value;
+  return source;
+}
+
+model::DesignEstimate estimate_streaming_design(const KernelConfig& config,
+                                                const std::string& cost_model) {
+  model::SdkModule module = model::compile_sdk_source(streaming_source(config));
+  if (!module.warnings.empty()) fmt::print(stderr, "{}", module.warnings);
+  model::prepare_for_hls(module);
+  return model::estimate_sdk_module(std::string(streaming_design_name), *module.module,
+                                    cost_model);
+}
+
+RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
+                                const DeviceTimeWindow& window, const DesignOutputs& outputs) {
+  const StereoParams& params = spec.config.params;
+  const auto start = std::chrono::steady_clock::now();
+  const model::SdkSource source = streaming_source(spec.config);
+  std::unique_ptr<KernelBackend> backend = make_backend(spec, source);
+
+  // The whole stream goes in at once (the builds of users' kernel files take host pipes whole),
+  // each event as (t, x | y << 16, p | camera << 8, 0), then the end event.
+  HostStream in{"events_in", true, event_bytes, {}, 0, {}};
+  uint64_t left_events = 0;
+  do {
+    for (const Event& e : packets.packet()) {
+      put_int4(in.input, device_time(e.t_us), PACK_XY(int32_t(e.x), int32_t(e.y)),
+               PACK_PC(int32_t(e.polarity), int32_t(e.camera)), 0);
+      left_events += e.camera == Camera::left;
+    }
+  } while (packets.next());
+  put_int4(in.input, END_MARK, END_MARK, END_MARK, END_MARK);
+  // One disparity event at most per left event (each starts at most one aggregate), then the end.
+  HostStream out{"disparities_out", false, event_bytes, {}, left_events + 1, {}};
+  out.end_prefix.resize(sizeof(int32_t));
+  const int32_t end_mark = END_MARK;
+  std::memcpy(out.end_prefix.data(), &end_mark, sizeof end_mark);
+  backend->bind_stream(in);
+  backend->bind_stream(out);
+  in.input.clear();
+
+  RunOutcome outcome;
+  DesignRun& run = outcome.run;
+  run.design = std::string(streaming_design_name);
+  run.device_stage = "disparity";
+  run.canonical_order = true;
+  backend->launch(
+      task("aggregate", {pipe_arg("events_in"), int_arg(int32_t(params.deadline_us))}, 0));
+  backend->launch(task("order_batches", {}, 1));
+  backend->launch(task("match", {pipe_arg("disparities_out")}, 2));
+  run.kernel_invocations = 3;
+  run.backend = backend->wait();
+
+  const std::vector<std::byte>& bytes = run.backend.stream_outputs["disparities_out"];
+  DeviceTimeUnwrapper times(window.first_us());
+  bool ended = false;
+  uint64_t disparities = 0;
+  for (size_t at = 0; at + event_bytes <= bytes.size() && !ended; at += event_bytes) {
+    int32_t record[4];
+    std::memcpy(record, bytes.data() + at, sizeof record);
+    if (record[0] == END_MARK) {
+      // (END_MARK, ring overflows, level events of the left camera, of the right camera)
+      if (record[1] != 0)
+        throw std::runtime_error(fmt::format(
+            "streaming: the aggregation rings overflowed {} times, so events were lost: more "
+            "events of one camera fell within one deadline ({} us) than AGG_QUEUE_DEPTH holds; "
+            "raise it (-D AGG_QUEUE_DEPTH=N)",
+            record[1], params.deadline_us));
+      run.device_events_per_camera = {uint64_t(uint32_t(record[2])), uint64_t(uint32_t(record[3]))};
+      ended = true;
+      continue;
+    }
+    run.disparities.push_back(
+        DisparityEvent{times.full_time(Camera::left, record[0]), uint16_t(UNPACK_X(record[1])),
+                       uint16_t(UNPACK_Y(record[1])), uint16_t(record[2]), uint32_t(record[3])});
+    ++disparities;
+    if (outputs.disparities && run.disparities.size() >= 65536) {
+      outputs.disparities(run.disparities);
+      run.disparities.clear();
+    }
+  }
+  if (!ended)
+    throw std::runtime_error(fmt::format(
+        "streaming: the device's output ended after {} disparity events without its end record",
+        disparities));
+  if (outputs.disparities) {
+    outputs.disparities(run.disparities);
+    run.disparities.clear();
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.counts.input_events = packets.input_events();
+  run.counts.input_per_camera = packets.input_per_camera();
+  run.counts.aggregated_events = run.device_events_per_camera[0] + run.device_events_per_camera[1];
+  run.counts.disparity_events = disparities;
+  outcome.execution_mode = backend->execution_mode();
+  outcome.channel_max_fill = run.backend.channel_max_fill;
+  if (spec.target == Target::model) outcome.timing = timing_report(spec, run.backend, run);
+  return outcome;
+}
+
+}  // namespace threefold
