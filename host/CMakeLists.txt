@@ -80,9 +80,10 @@ add_executable(threefold
   cli/info_command.cpp
   cli/run_command.cpp
   cli/sim_command.cpp
+  cli/sweep_command.cpp
   cli/testbench_commands.cpp
 )
-target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_io threefold_stereo threefold_sim threefold_render threefold_report threefold_runner
+target_link_libraries(threefold PRIVATE threefold_cli threefold_testbench_runner threefold_sweep threefold_io threefold_stereo threefold_sim threefold_render threefold_report threefold_runner
                                         threefold_model CLI11::CLI11 nlohmann_json::nlohmann_json threefold_warnings)
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -13,6 +13,7 @@ packages=(
   libsystemc-dev verilator yosys gtkwave
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers clinfo
   libgraphviz-dev nodejs npm chromium
+  slurm-wlm munge
 )
 
 missing=()

@@ -14,6 +14,13 @@ add_library(threefold_testbench_runner STATIC runner/testbench_depths.cpp runner
 target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file threefold_sdk_backends
                       PRIVATE threefold_warnings)
 
+# Design-space sweeps (sweep files: points estimated and run on the cycle model, locally or as a
+# Slurm job array).
+add_library(threefold_sweep STATIC sweep/sweep_file.cpp sweep/sweep_point.cpp
+            sweep/sweep_results.cpp sweep/slurm_array.cpp)
+target_link_libraries(threefold_sweep PUBLIC threefold_testbench_file threefold_runner
+                      nlohmann_json::nlohmann_json PRIVATE yaml-cpp threefold_warnings)
+
 # The three-way testbench: every seed design on golden, pocl and the cycle model over the same
 # recordings, through `threefold verify` as a user runs it. Passing is its exit status 0: every
 # build bit-identical (3 on a difference); on the bundled scene --expect-paper-order also needs
@@ -114,3 +121,8 @@ threefold_rtl_lint(channel_fifo channel_fifo.sv)
 threefold_rtl_lint(channel_fifo_depth1 channel_fifo.sv -GDEPTH=1)
 threefold_rtl_lint(level_producer level_producer.sv)
 threefold_rtl_lint(level_producer_128x128 level_producer.sv -GIMG_W=128 -GIMG_H=128)
+
+# Sweep files with the build's folders in them (the bundled scene, the shared streams).
+foreach(sweep streaming_scene streaming_demo streaming_nstlogo)
+  configure_file(sweeps/${sweep}.yaml.in ${CMAKE_BINARY_DIR}/sweeps/${sweep}.yaml @ONLY)
+endforeach()

@@ -305,6 +305,25 @@ threefold_gtest(testbench_file_tests AREA testbench LABEL unit
   LIBS threefold_testbench_file)
 # ---- end: testbench files --------------------------------------------------------------------
 
+# ---- sweeps (testbench/sweep): sweep files, the Pareto front, local and Slurm runs -----------
+threefold_gtest(sweep_tests AREA sweep LABEL unit
+  SOURCES unit/sweep/sweep_test.cpp
+  LIBS threefold_sweep)
+add_test(NAME sweep/local_then_resumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/check_sweep.sh $<TARGET_FILE:threefold>
+                 ${CMAKE_BINARY_DIR}/sweeps/streaming_nstlogo.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_local local)
+set_tests_properties(sweep/local_then_resumed PROPERTIES LABELS model TIMEOUT 300)
+# Issue 13: --slurm on a one-node cluster started for the test (root only; skipped, exit 77,
+# elsewhere) gives the same results files as the local run.
+add_test(NAME sweep/slurm_same_as_local
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/check_sweep.sh $<TARGET_FILE:threefold>
+                 ${CMAKE_BINARY_DIR}/sweeps/streaming_nstlogo.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm slurm)
+set_tests_properties(sweep/slurm_same_as_local PROPERTIES LABELS "model;slurm" TIMEOUT 300
+                     SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# ---- end: sweeps ------------------------------------------------------------------------------
+
 # ---- users' kernels, one per construct, through testbench files on golden, ir and the model ----
 # Each verify prints only what does not depend on the machine (modelled cycles, model FIFO fills,
 # buffer hashes, the verdict): the golden file pins all of it; the exit status is the verdict's.

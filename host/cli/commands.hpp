@@ -20,5 +20,6 @@ void add_devices_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_depths_command(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace threefold::cli

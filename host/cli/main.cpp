@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   threefold::cli::add_estimate_command(app);
   threefold::cli::add_depths_command(app);
   threefold::cli::add_check_command(app);
+  threefold::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -92,7 +92,7 @@ std::optional<bool> print_paper_comparison(const std::vector<Row>& rows) {
              "/ simple");
   const double model_simple = modelled.count("simple") ? modelled["simple"] : 0;
   const double paper_simple = paper.at("simple").at("display_rate_ev_per_s").get<double>();
-  for (const std::string& design : design_names()) {
+  for (const std::string& design : all_design_names()) {
     if (!modelled.count(design)) continue;
     const bool in_paper = paper.contains(design);
     const double p = in_paper ? paper.at(design).at("display_rate_ev_per_s").get<double>() : 0;
@@ -132,7 +132,7 @@ void run_verify(VerifyArgs& args) {
   adopt_sensor_size(recording.sensor_size(), args.spec.config.params);
   std::vector<std::string> designs;
   if (args.design == "all") {
-    for (Design d : all_designs) designs.emplace_back(design_name(d));
+    designs = all_design_names();
   } else {
     designs.push_back(args.design);
   }
@@ -297,7 +297,7 @@ void add_verify_command(CLI::App& app) {
       ->expected(0, 2)
       ->check(CLI::ExistingFile);
   cmd->add_option("--design", args->design, "A design, or all")
-      ->check(CLI::IsMember(design_names({"all"})))
+      ->check(CLI::IsMember(all_design_names({"all"})))
       ->default_str("all");
   // One comma-separated token, so that LEFT RIGHT after it stay positional.
   cmd->add_option_function<std::string>(

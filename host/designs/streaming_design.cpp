@@ -122,8 +122,7 @@ model::DesignEstimate estimate_streaming_design(const KernelConfig& config,
   model::SdkModule module = model::compile_sdk_source(streaming_source(config));
   if (!module.warnings.empty()) fmt::print(stderr, "{}", module.warnings);
   model::prepare_for_hls(module);
-  return model::estimate_sdk_module(std::string(streaming_design_name), *module.module,
-                                    cost_model);
+  return model::estimate_sdk_module(std::string(streaming_design_name), *module.module, cost_model);
 }
 
 RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
@@ -157,7 +156,7 @@ RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
   RunOutcome outcome;
   DesignRun& run = outcome.run;
   run.design = std::string(streaming_design_name);
-  run.device_stage = "disparity";
+  run.device_stage = "levels";  // the device counts its level events (the end record)
   run.canonical_order = true;
   backend->launch(
       task("aggregate", {pipe_arg("events_in"), int_arg(int32_t(params.deadline_us))}, 0));
