@@ -47,6 +47,25 @@ end=$(date +%s.%N)
 awk -v s="$start" -v e="$end" -v n="$(wc -l < "$large")" \
   'BEGIN { printf "check: %d lines in %.3f s (%s)\n", n, e - s, (e - s < 1) ? "target met" : "TARGET MISSED" }'
 echo
+echo "== issue 13: the streaming design on the bundled scene, modelled at its estimated fmax (DE5-Net"
+echo "   profile), beside the paper's Table 1, the seed designs on the model and the software"
+echo "   reference measured in the same run (target: >= 20 M input events/s, latency p99 < 50 us)"
+"$build_dir/threefold" verify --design all --targets model "$scene/left.dat" "$scene/right.dat" |
+  sed -n '/^modelled rates/,/^  order/p'
+mkdir -p "$build_dir/bench"
+out=$("$build_dir/threefold" run --design streaming --target model "$scene/left.dat" "$scene/right.dat" \
+  -o "$build_dir/bench/streaming")
+grep -E "^  (input rate|display rate|latency) " <<<"$out"
+sed -n '/^limits/,$p' <<<"$out"
+rate=$(sed -n 's/^  input rate *\([0-9.]*\) kev\/s.*/\1/p' <<<"$out")
+p99=$(sed -n 's/^  latency *p50 [0-9.]* us, p99 \([0-9.]*\) us.*/\1/p' <<<"$out")
+echo "streaming: ${rate} kev/s modelled input, p99 ${p99} us (targets: >= 20000 kev/s, < 50 us)"
+awk -v r="$rate" -v p="$p99" 'BEGIN { exit !(r >= 20000 && p < 50) }' ||
+  { echo "bench: the streaming design misses its rate or latency target"; exit 1; }
+echo
+echo "== a design-space sweep with -j 2 (threefold sweep: points per minute on this machine)"
+"$build_dir/threefold" sweep "$build_dir/sweeps/streaming_demo.yaml" -o "$build_dir/bench/sweep" -j 2 --again
+echo
 huge="$build_dir/bench/huge"
 # bounded_memory WHAT SMALL LARGE RUN-ARGS...: `threefold run RUN-ARGS` on the bundled scene tiled
 # to SMALL and LARGE events, disparity events written; its figures, and the peak RSS ratio

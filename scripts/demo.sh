@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled default input (the simulated scene the build generates in
 # BUILD/scene): the software reference and its evaluation against ground truth, the three-way
-# verify (golden, PoCL, cycle model) of the seed's designs, their estimates, the cycle model's
+# verify (golden, PoCL, cycle model) of the seed's designs and of threefold's own streaming design
+# (with a small sweep of its parameters), their estimates, the cycle model's
 # timing report of each, and the waveform of the channels design; BUILD/demo/report.html shows
 # it all in one HTML report.
 set -euo pipefail
@@ -35,6 +36,12 @@ frames+=(--report-image "$out/levels/levels_000010.png")
   --json "$out/verify.json" --report "$out/report.html" "${frames[@]}" \
   "$scene/left.dat" "$scene/right.dat"
 echo "   (open $out/report.html in a browser: estimates, channel graphs, timing charts, frames)"
+echo
+echo "== threefold's own design, streaming (the whole pipeline on the device), chosen with threefold sweep:"
+echo "   a small sweep of its SAD parallelism and aggregation rings on the bundled scene"
+"$tf" sweep "$build_dir/sweeps/streaming_demo.yaml" -o "$out/sweep" -j 2
+"$tf" run --design streaming --target model "$scene/left.dat" "$scene/right.dat" \
+  -o "$out/streaming" | sed -n '/^timing/,$p'
 echo
 echo "== Stratix V estimates of every design (threefold estimate; model/data holds the figures and their sources)"
 "$tf" estimate --design all --brief

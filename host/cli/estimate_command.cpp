@@ -215,7 +215,7 @@ void run_estimate(const EstimateArgs& args) {
   for (const auto& design : designs) {
     estimates.push_back(
         design == streaming_design_name
-            ? estimate_streaming_design(args.spec.config, args.cost_model)
+            ? estimate_streaming_design(args.spec.config.defines(), args.cost_model)
             : model::estimate_design(design, args.spec.config.defines(), args.cost_model));
     print_design(estimates.back(), args.brief);
     fmt::print("\n");

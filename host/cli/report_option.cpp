@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "designs/streaming_design.hpp"
 #include "estimator/cost_model.hpp"
 #include "estimator/design_estimate.hpp"
 #include "report/estimate_json.hpp"
@@ -57,7 +58,9 @@ nlohmann::json seed_design_report(const std::string& kind, const std::string& ti
                                   const std::map<std::string, std::string>& defines) {
   nlohmann::json estimates = nlohmann::json::array();
   for (const std::string& design : designs)
-    if (design != "software")
+    if (design == streaming_design_name)
+      estimates.push_back(report::estimate_json(estimate_streaming_design(defines)));
+    else if (design != "software")
       estimates.push_back(report::estimate_json(model::estimate_design(design, defines)));
   nlohmann::json document = {{"kind", kind},
                              {"title", title},

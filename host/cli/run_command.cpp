@@ -13,7 +13,9 @@
 #include "cli/stereo_options.hpp"
 #include "cli/testbench_commands.hpp"
 #include "cli/zero_disparity_hint.hpp"
+#include "cycle/board_profile.hpp"
 #include "designs/design_runner.hpp"
+#include "designs/streaming_design.hpp"
 #include "io/stereo_source.hpp"
 #include "model_cycle/deadlock_json.hpp"
 #include "stereo/disparity_io.hpp"
@@ -180,6 +182,52 @@ void run_software_streamed(RunArgs& args) {
   }
 }
 
+// The streaming design against the board's limits for this stream, where its time goes, and
+// whether its estimate fits the device.
+void print_streaming_limits(const RunArgs& args, const model::TimingReport& timing) {
+  const model::DesignEstimate estimate = estimate_streaming_design(args.spec.config.defines());
+  model::BoardProfile board = model::BoardProfile::load(args.spec.model.board);
+  for (const std::string& assignment : args.spec.model.board_overrides)
+    board.override_with(assignment);
+  const double rate = double(timing.input_events) / timing.modelled_s();
+  const double event_bytes = 16;
+  const double per_cycle = timing.clock_mhz * 1e6;
+  const double pcie = board["pcie_bandwidth_gbytes_per_s"] * 1e9 / event_bytes;
+  const double host_pipe = 1e9 / board["host_pipe_ns_per_word"];
+  fmt::print("limits of the board for this stream (board {})\n", board.name);
+  const auto limit = [&](const std::string& what, double events_per_s) {
+    fmt::print("  {:<48} {:>12}   the design runs at {:.1f}% of it\n", what,
+               format_rate(events_per_s), 100 * rate / events_per_s);
+  };
+  limit(fmt::format("one input event per cycle at {:.1f} MHz", timing.clock_mhz), per_cycle);
+  limit(fmt::format("PCIe, 16-byte events at {:.1f} GB/s", board["pcie_bandwidth_gbytes_per_s"]),
+        pcie);
+  limit(fmt::format("host pipe, {:.0f} ns per 16-byte word (the model's)",
+                    board["host_pipe_ns_per_word"]),
+        host_pipe);
+  const model::KernelStats* busiest = nullptr;
+  for (const model::KernelStats& k : timing.kernels)
+    if (!busiest || k.busy_cycles > busiest->busy_cycles) busiest = &k;
+  if (busiest)
+    for (const model::KernelEstimate& k : estimate.kernels)
+      if (k.name == busiest->name && k.critical_loop) {
+        const model::LoopEstimate& loop = k.loops[*k.critical_loop];
+        fmt::print(
+            "  bottleneck: {} ({:.1f}% busy), its loop at {} with II {} ({}), {:.2f} "
+            "cycles per input event\n",
+            k.name, 100.0 * double(busiest->busy_cycles) / double(timing.total_cycles),
+            loop.location, loop.ii, loop.ii_reason,
+            double(busiest->busy_cycles) / double(timing.input_events));
+      }
+  const double alms = estimate.total.alms / estimate.device.alms;
+  const double m20k = estimate.total.m20k_blocks / estimate.device.m20k_blocks;
+  fmt::print(
+      "  estimate: {:.1f}% of the ALMs and {:.1f}% of the M20K blocks of the {}, board "
+      "infrastructure included ({} the 70% bar), fmax {:.0f} MHz\n",
+      100 * alms, 100 * m20k, estimate.device.name, alms <= 0.7 && m20k <= 0.7 ? "within" : "OVER",
+      estimate.fmax_mhz);
+}
+
 void run(RunArgs& args) {
   if (!args.testbench.testbench.empty()) {
     if (!args.inputs.empty())
@@ -282,6 +330,7 @@ void run(RunArgs& args) {
   if (outcome.timing) {
     const model::TimingReport& timing = *outcome.timing;
     fmt::print("{}", model::format_timing_report(timing));
+    if (args.spec.design == streaming_design_name) print_streaming_limits(args, timing);
     if (!args.timeline_csv.empty()) {
       model::write_timeline_csv(args.timeline_csv, timing);
       fmt::print("wrote {} (throughput timeline, {} us bins)\n", args.timeline_csv.string(),

@@ -9,12 +9,16 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress_line.hpp"
+#include "cli/report_option.hpp"
+#include "designs/design_config.hpp"
 #include "file/testbench_file.hpp"
+#include "stereo/stereo_recording.hpp"
 #include "support/run_process.hpp"
 #include "sweep/slurm_array.hpp"
 #include "sweep/sweep_file.hpp"
@@ -31,6 +35,7 @@ struct SweepArgs {
   bool slurm = false;
   sweep::SlurmOptions slurm_options;
   bool again = false;
+  ReportOptions report;
 };
 
 struct PointArgs {
@@ -64,17 +69,20 @@ void run_points_locally(const SweepArgs& args, const sweep::SweepSpec& spec,
   const auto worker = [&] {
     for (size_t at = next++; at < pending.size(); at = next++) {
       const size_t index = pending[at];
-      const ProcessResult run =
-          run_process({program.string(), "sweep-point", args.spec.string(), "--out",
-                       args.out.string(), "--index", std::to_string(index)});
-      if (!run.ok() && !sweep::stored_result(args.out, spec, spec.points[index])) {
-        // What the process said is the point's error, so the sweep records it and goes on.
-        nlohmann::json failed = {
-            {"parameters", spec.points[index]},
-            {"key", sweep::point_key(spec, spec.points[index])},
-            {"error", fmt::format("sweep-point {}: {}", run.status_text(), run.output)}};
-        sweep::store_result(args.out, failed);
+      std::string failure;
+      try {
+        const ProcessResult run =
+            run_process({program.string(), "sweep-point", args.spec.string(), "--out",
+                         args.out.string(), "--index", std::to_string(index)});
+        if (!run.ok()) failure = fmt::format("sweep-point {}: {}", run.status_text(), run.output);
+      } catch (const std::exception& e) {
+        failure = e.what();  // the program could not be started: this point fails, not the sweep
       }
+      if (!failure.empty() && !sweep::stored_result(args.out, spec, spec.points[index]))
+        // What went wrong is the point's error, so the sweep records it and goes on.
+        sweep::store_result(args.out, {{"parameters", spec.points[index]},
+                                       {"key", sweep::point_key(spec, spec.points[index])},
+                                       {"error", failure}});
       const std::lock_guard lock(progress_mutex);
       progress.update(++finished, sweep::point_text(spec.points[index]));
     }
@@ -95,8 +103,10 @@ std::string rate_text(const nlohmann::json& r) {
              : "-";
 }
 
-void print_front(const sweep::SweepSpec& spec, const std::vector<nlohmann::json>& results,
-                 const std::vector<size_t>& front) {
+// Prints the front and the point chosen from it (its fastest), which it returns.
+std::optional<size_t> print_front(const sweep::SweepSpec& spec,
+                                  const std::vector<nlohmann::json>& results,
+                                  const std::vector<size_t>& front) {
   fmt::print(
       "\nPareto front (device share = the larger of ALMs and M20K, board included; "
       "input rate on the cycle model at the estimated fmax):\n");
@@ -111,7 +121,49 @@ void print_front(const sweep::SweepSpec& spec, const std::vector<nlohmann::json>
                r.contains("latency_us") ? r.at("latency_us").at("p99").get<double>() : 0.0,
                sweep::point_text(spec.points[i]));
   }
-  if (front.empty()) fmt::print("  (no point ran, fits the device and matches the reference)\n");
+  if (front.empty()) {
+    fmt::print("  (no point ran, fits the device and matches the reference)\n");
+    return std::nullopt;
+  }
+  // The front is ordered by device share, so its last point is its fastest.
+  const size_t chosen = front.back();
+  fmt::print("chosen point {}: {} (the fastest on the front: {} Mev/s modelled input)\n", chosen,
+             sweep::point_text(spec.points[chosen]), rate_text(results[chosen]));
+  return chosen;
+}
+
+// The report: the design's estimate and source at the chosen point (or at its defaults), the
+// Pareto plot and every point.
+void write_sweep_report(const SweepArgs& args, const sweep::SweepSpec& spec,
+                        const std::vector<nlohmann::json>& results,
+                        const std::vector<size_t>& front, std::optional<size_t> chosen,
+                        size_t failed) {
+  KernelConfig config;
+  const sweep::SweepPoint& shown = spec.points[chosen.value_or(0)];
+  const sweep::SweepStream& stream = sweep::point_stream(spec, shown);
+  const SensorSize size = stereo_sensor_size(stream.files, stream.read);
+  config.params.width = size.width;
+  config.params.height = size.height;
+  for (const auto& [name, value] : shown)
+    if (name != "stream" && name.find('.') == std::string::npos) config.extra_defines[name] = value;
+  nlohmann::json document = seed_design_report(
+      "sweep", "threefold sweep: " + spec.design + " (" + args.spec.filename().string() + ")",
+      {spec.design}, config.defines());
+  add_summary(document, "sweep file", args.spec.string());
+  add_summary(document, "design", spec.design);
+  add_summary(document, "points",
+              fmt::format("{} ({} failed), {} on the Pareto front", spec.points.size(), failed,
+                          front.size()));
+  if (chosen)
+    add_summary(document, "chosen point",
+                fmt::format("{}: {} ({} Mev/s modelled input; its estimate is shown)", *chosen,
+                            sweep::point_text(spec.points[*chosen]), rate_text(results[*chosen])));
+  document["sweep"] = {{"points", results}, {"pareto", front}};
+  document["verdict"] = {
+      {"text", failed == 0 ? std::string("every point ran")
+                           : fmt::format("{} of {} points failed", failed, spec.points.size())},
+      {"ok", failed == 0}};
+  write_report(args.report, document);
 }
 
 void run_sweep(const SweepArgs& args) {
@@ -154,7 +206,8 @@ void run_sweep(const SweepArgs& args) {
   sweep::write_results(args.out, spec, results, front);
   if (!pending.empty() && minutes > 0)
     fmt::print("{:.1f} points per minute\n", double(pending.size()) / minutes);
-  print_front(spec, results, front);
+  const std::optional<size_t> chosen = print_front(spec, results, front);
+  if (!args.report.path.empty()) write_sweep_report(args, spec, results, front, chosen, failed);
   fmt::print("wrote {} and {}\n", (args.out / "results.csv").string(),
              (args.out / "results.json").string());
   // A point that fails (a ring too small for the stream, a deadlock) is a result of the sweep,
@@ -231,6 +284,7 @@ void add_sweep_command(CLI::App& app) {
   command->add_option(
       "--sbatch-arg", args->slurm_options.sbatch_args,
       "With --slurm: another sbatch option, e.g. --sbatch-arg=--mem=4G (repeatable)");
+  add_report_option(*command, args->report);
   command->callback([args] { run_sweep(*args); });
 
   auto point = std::make_shared<PointArgs>();

@@ -78,32 +78,64 @@ struct Row {
   std::optional<model::TimingReport> timing;
 };
 
-// The model's display rates beside the paper's Table 1, with the ratios to `simple`.
+// The model's rates beside the paper's Table 1, with the ratios to `simple`, and the software
+// reference's measured rate on this machine (`reference`, one core, this run): display rates
+// (disparity events per second, the paper's figure) and input rates (input events per second).
 // Whether the model's rates rank the designs as the paper's Table 1 does; nullopt when the model
 // did not run simple, combined and channels.
-std::optional<bool> print_paper_comparison(const std::vector<Row>& rows) {
-  std::map<std::string, double> modelled;
+std::optional<bool> print_paper_comparison(const std::vector<Row>& rows,
+                                           const DesignRun& reference) {
+  std::map<std::string, const model::TimingReport*> modelled;
   for (const Row& row : rows)
-    if (row.timing) modelled[row.design] = row.timing->display_rate();
+    if (row.timing) modelled[row.design] = &*row.timing;
   if (modelled.empty()) return std::nullopt;
-  const nlohmann::json paper = paper_table1_json().at("designs");
-  fmt::print("modelled display rate beside the paper's Table 1 (disparity events per second):\n");
-  fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", "design", "model", "/ simple", "paper",
-             "/ simple");
-  const double model_simple = modelled.count("simple") ? modelled["simple"] : 0;
+  const nlohmann::json table = paper_table1_json();
+  const nlohmann::json& paper = table.at("designs");
+  const auto display = [&](const std::string& d) { return modelled.at(d)->display_rate(); };
+  const auto input = [&](const std::string& d) {
+    const model::TimingReport& t = *modelled.at(d);
+    return t.total_cycles ? double(t.input_events) / t.modelled_s() : 0.0;
+  };
+  fmt::print(
+      "modelled rates beside the paper's Table 1 (the model at each design's estimated fmax):\n");
+  fmt::print("  {:<10} {:>14} {:>9} {:>14} {:>9} {:>14}\n", "design", "display", "/ simple",
+             "paper display", "/ simple", "input");
+  const double model_simple = modelled.count("simple") ? display("simple") : 0;
   const double paper_simple = paper.at("simple").at("display_rate_ev_per_s").get<double>();
   for (const std::string& design : all_design_names()) {
     if (!modelled.count(design)) continue;
     const bool in_paper = paper.contains(design);
     const double p = in_paper ? paper.at(design).at("display_rate_ev_per_s").get<double>() : 0;
-    fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10}\n", design, format_rate(modelled[design]),
-               model_simple > 0 ? fmt::format("{:.2f}x", modelled[design] / model_simple) : "-",
+    fmt::print("  {:<10} {:>14} {:>9} {:>14} {:>9} {:>14}\n", design, format_rate(display(design)),
+               model_simple > 0 ? fmt::format("{:.2f}x", display(design) / model_simple) : "-",
                in_paper ? format_rate(p) : "not run",
-               in_paper ? fmt::format("{:.2f}x", p / paper_simple) : "-");
+               in_paper ? fmt::format("{:.2f}x", p / paper_simple) : "-",
+               format_rate(input(design)));
+  }
+  const double reference_rate =
+      reference.wall_s > 0 ? double(reference.counts.input_events) / reference.wall_s : 0;
+  fmt::print("  {:<10} {:>14} {:>9} {:>14} {:>9} {:>14}  (measured: one core of this machine)\n",
+             "software",
+             format_rate(reference_rate * double(reference.counts.disparity_events) /
+                         double(std::max<uint64_t>(1, reference.counts.input_events))),
+             "-", format_rate(table.at("software").at("display_rate_ev_per_s").get<double>()), "-",
+             format_rate(reference_rate));
+  if (modelled.count("streaming") && reference.counts.disparity_events > 0) {
+    // The paper counts disparity events; this stream's input per disparity event converts.
+    const double input_per_disparity =
+        double(reference.counts.input_events) / double(reference.counts.disparity_events);
+    const double paper_best = paper.at("channels").at("display_rate_ev_per_s").get<double>();
+    fmt::print(
+        "  streaming: {} input events per modelled second = {:.1f}x the paper's best design "
+        "(channels, {} display = about {} input on this stream, {:.2f} input events per "
+        "disparity event), {:.1f}x the software reference here\n",
+        format_rate(input("streaming")), input("streaming") / (paper_best * input_per_disparity),
+        format_rate(paper_best), format_rate(paper_best * input_per_disparity), input_per_disparity,
+        reference_rate > 0 ? input("streaming") / reference_rate : 0.0);
   }
   if (modelled.count("simple") && modelled.count("combined") && modelled.count("channels")) {
     const bool order =
-        modelled["simple"] < modelled["combined"] && modelled["combined"] < modelled["channels"];
+        display("simple") < display("combined") && display("combined") < display("channels");
     fmt::print("  order simple < combined < channels (the paper's): {}\n",
                order ? "holds in the model" : "DOES NOT hold in the model");
     return order;
@@ -231,7 +263,7 @@ void run_verify(VerifyArgs& args) {
                     {"timing", row.timing ? model::timing_report_json(*row.timing)
                                           : nlohmann::json(nullptr)}});
   }
-  const std::optional<bool> paper_order = print_paper_comparison(rows);
+  const std::optional<bool> paper_order = print_paper_comparison(rows, reference);
   if (!args.report.path.empty()) {
     nlohmann::json document =
         seed_design_report("verify", fmt::format("threefold verify: {}", fmt::join(designs, ", ")),

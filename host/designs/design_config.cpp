@@ -39,6 +39,11 @@ std::map<std::string, std::string> KernelConfig::defines() const {
       {"IMG_H", std::to_string(params.height)},
       {"SCAN_UNROLL", std::to_string(scan_unroll > 0 ? scan_unroll : params.width)},
       {"CA2P_DEPTH", std::to_string(ca2p_depth)},
+      // The seed designs' kernels take the deadline as an argument and leave disparity to the
+      // host; the streaming design is built for these.
+      {"DEADLINE_US", std::to_string(params.deadline_us)},
+      {"BLOCK_RADIUS", std::to_string(params.block_radius)},
+      {"NUM_DISPARITIES", std::to_string(params.disparities)},
   };
   for (const auto& [name, value] : extra_defines) d[name] = value;
   return d;

@@ -20,7 +20,7 @@
 namespace threefold {
 
 struct DesignRun {
-  std::string design;  // a seed design's name, or "streaming"
+  std::string design;                       // a seed design's name, or "streaming"
   std::string device_stage;                 // "aggregated" or "levels": what the device returned
   std::vector<PixelEvent> device_events;    // in the order the host received them (if kept)
   std::vector<DisparityEvent> disparities;  // (if not streamed to DesignOutputs::disparities)

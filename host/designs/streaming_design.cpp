@@ -102,24 +102,18 @@ model::TimingReport timing_report(const RunSpec& spec, const BackendResult& resu
 
 }  // namespace
 
-model::SdkSource streaming_source(const KernelConfig& config) {
+model::SdkSource streaming_source(const std::map<std::string, std::string>& defines) {
   model::SdkSource source;
   const auto kernels = threefold_source_dir() / "kernels";
   source.file = kernels / streaming_kernel_file;
   source.include_dirs = {kernels};
-  const StereoParams& p = config.params;
-  source.defines = {{"IMG_W", std::to_string(p.width)},
-                    {"IMG_H", std::to_string(p.height)},
-                    {"DEADLINE_US", std::to_string(p.deadline_us)},
-                    {"BLOCK_RADIUS", std::to_string(p.block_radius)},
-                    {"NUM_DISPARITIES", std::to_string(p.disparities)}};
-  for (const auto& [name, value] : config.extra_defines) source.defines[name] = value;
+  source.defines = defines;
   return source;
 }
 
-model::DesignEstimate estimate_streaming_design(const KernelConfig& config,
+model::DesignEstimate estimate_streaming_design(const std::map<std::string, std::string>& defines,
                                                 const std::string& cost_model) {
-  model::SdkModule module = model::compile_sdk_source(streaming_source(config));
+  model::SdkModule module = model::compile_sdk_source(streaming_source(defines));
   if (!module.warnings.empty()) fmt::print(stderr, "{}", module.warnings);
   model::prepare_for_hls(module);
   return model::estimate_sdk_module(std::string(streaming_design_name), *module.module, cost_model);
@@ -129,7 +123,7 @@ RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
                                 const DeviceTimeWindow& window, const DesignOutputs& outputs) {
   const StereoParams& params = spec.config.params;
   const auto start = std::chrono::steady_clock::now();
-  const model::SdkSource source = streaming_source(spec.config);
+  const model::SdkSource source = streaming_source(spec.config.defines());
   std::unique_ptr<KernelBackend> backend = make_backend(spec, source);
 
   // The whole stream goes in at once (the builds of users' kernel files take host pipes whole),

@@ -16,12 +16,12 @@ namespace threefold {
 inline constexpr std::string_view streaming_design_name = "streaming";
 inline constexpr std::string_view streaming_kernel_file = "stereo/streaming.cl";
 
-// The kernel file with the build's defines (the stereo parameters and any -D), as every build
-// and the estimator take it.
-model::SdkSource streaming_source(const KernelConfig& config);
+// The kernel file with the build's defines (KernelConfig::defines(): the stereo parameters and
+// any -D), as every build and the estimator take it.
+model::SdkSource streaming_source(const std::map<std::string, std::string>& defines);
 
 // The Stratix V estimate of the design's kernels (the front end's warnings go to stderr).
-model::DesignEstimate estimate_streaming_design(const KernelConfig& config,
+model::DesignEstimate estimate_streaming_design(const std::map<std::string, std::string>& defines,
                                                 const std::string& cost_model = "stratixv");
 
 // Runs the design on spec.target; the timing report on Target::model. Throws

@@ -76,13 +76,14 @@ __kernel void aggregate(__read_only pipe int4 __attribute__((intel_host_accessib
   int previous_t[NUM_SCR] = {0, 0};
   int overflows = 0;
 
-  /* The step in hand: an event (or a flush of one camera) whose expired pixels are being taken. */
+  /* The step in hand: an event (or a flush of one camera) whose expired pixels are being taken.
+   * It starts as a step that expires nothing and accumulates nothing, so the first iteration
+   * takes the first event: one place reads the pipe. */
   int4 ev = (int4)(0, 0, 0, 0);
   int cam = CAMERA_LEFT;
   int threshold = 0;
   bool accumulate = false;
-  bool pending = false;
-  int flushing = 0; /* 1: left camera, 2: right camera, then done */
+  int flushing = 0; /* 1: left camera, 2: right camera */
   /* An expired pixel held back until the next one shows whether it ends the batch. */
   bool held = false;
   int4 held_pixel = (int4)(0, 0, 0, 0);
@@ -91,33 +92,7 @@ __kernel void aggregate(__read_only pipe int4 __attribute__((intel_host_accessib
   while (running) {
     const int at = cam * AGG_QUEUE_DEPTH + head[cam];
     const int2 oldest = ring[at];
-    if (!pending) {
-      if (flushing == 0) {
-        read_pipe(events_in, &ev);
-        if (ev.x == END_MARK) {
-          flushing = 1;
-          cam = CAMERA_LEFT;
-          threshold = EMPTY_TIME;
-          accumulate = false;
-        } else {
-          cam = UNPACK_CAM(ev.z);
-          /* The camera entered its next epoch: its stored times move back by one. */
-          if (ev.x < previous_t[cam] - DEVICE_EPOCH_US / 2) {
-            for (int i = 0; i < FRAME_PIXELS; i++)
-              if (rtime[cam * FRAME_PIXELS + i] != EMPTY_TIME)
-                rtime[cam * FRAME_PIXELS + i] -= DEVICE_EPOCH_US;
-            for (int i = 0; i < AGG_QUEUE_DEPTH; i++) ring[cam * AGG_QUEUE_DEPTH + i].y -= DEVICE_EPOCH_US;
-          }
-          previous_t[cam] = ev.x;
-          threshold = ev.x - deadline_us;
-          accumulate = true;
-        }
-      } else {
-        flushing = 2;
-        cam = CAMERA_RIGHT;
-      }
-      pending = true;
-    } else if (count[cam] > 0 && oldest.y < threshold) {
+    if (count[cam] > 0 && oldest.y < threshold) {
       /* The oldest entry expires; its pixel leaves unless a newer event refreshed it. */
       head[cam] = head[cam] == AGG_QUEUE_DEPTH - 1 ? 0 : head[cam] + 1;
       count[cam]--;
@@ -131,7 +106,8 @@ __kernel void aggregate(__read_only pipe int4 __attribute__((intel_host_accessib
         acc[p] = 0;
       }
     } else {
-      /* The batch is complete. */
+      /* The batch is complete: the step's event accumulates, and the next step begins, in the
+       * same iteration (one iteration per event besides one per entry that expires). */
       if (held) {
         held_pixel.w |= FLAG_LAST;
         write_channel_intel(expired, held_pixel);
@@ -151,8 +127,33 @@ __kernel void aggregate(__read_only pipe int4 __attribute__((intel_host_accessib
           count[cam]++;
         }
       }
-      pending = false;
-      if (flushing == 2) running = false;
+      if (flushing == 0) {
+        read_pipe(events_in, &ev);
+        if (ev.x == END_MARK) {
+          flushing = 1;
+          cam = CAMERA_LEFT;
+          threshold = EMPTY_TIME;
+          accumulate = false;
+        } else {
+          cam = UNPACK_CAM(ev.z);
+          /* The camera entered its next epoch: its stored times move back by one. */
+          if (ev.x < previous_t[cam] - DEVICE_EPOCH_US / 2) {
+            for (int i = 0; i < FRAME_PIXELS; i++)
+              if (rtime[cam * FRAME_PIXELS + i] != EMPTY_TIME)
+                rtime[cam * FRAME_PIXELS + i] -= DEVICE_EPOCH_US;
+            for (int i = 0; i < AGG_QUEUE_DEPTH; i++)
+              ring[cam * AGG_QUEUE_DEPTH + i].y -= DEVICE_EPOCH_US;
+          }
+          previous_t[cam] = ev.x;
+          threshold = ev.x - deadline_us;
+          accumulate = true;
+        }
+      } else if (flushing == 1) {
+        flushing = 2;
+        cam = CAMERA_RIGHT;
+      } else {
+        running = false;
+      }
     }
   }
   write_channel_intel(expired, (int4)(END_MARK, overflows, 0, 0));

@@ -37,7 +37,7 @@ RunSpec run_spec(const SweepSpec& spec, const SweepPoint& point, const StereoRec
 }
 
 model::DesignEstimate estimate(const SweepSpec& spec, const KernelConfig& config) {
-  if (spec.design == streaming_design_name) return estimate_streaming_design(config);
+  if (spec.design == streaming_design_name) return estimate_streaming_design(config.defines());
   return model::estimate_design(spec.design, config.defines());
 }
 

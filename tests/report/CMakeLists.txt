@@ -53,3 +53,7 @@ report_test(testbench_compute_units 0
 report_test(testbench_deadlock 4
   "--sections;summary,deadlock,channels,source;--graphs;1;--wait-for-edges;2"
   verify --testbench tests/testbenches/autorun_deadlock.yaml --targets model)
+# A sweep: the Pareto plot and the table of points, the design's estimate at the chosen point.
+report_test(sweep_nstlogo 0
+  "--sections;summary,resources,channels,sweep,source;--graphs;1;--min-charts;1"
+  sweep ${CMAKE_BINARY_DIR}/sweeps/streaming_nstlogo.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/sweep_report -j 2)

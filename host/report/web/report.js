@@ -297,6 +297,36 @@
     });
   }
 
+  function sweep() {
+    if (!data.sweep) return;
+    const s = section("sweep", "Sweep: device share against modelled input rate");
+    const points = data.sweep.points;
+    const front = new Set(data.sweep.pareto);
+    const share = p => p.resources ? Math.max(p.resources.alm_share, p.resources.m20k_share) : null;
+    const ran = points.map((p, i) => ({ p, i })).filter(x => !x.p.error && share(x.p) !== null);
+    const dot = x => ({ x: 100 * share(x.p), y: x.p.input_rate_mev_per_s, point: x.i });
+    chart(s, { type: "scatter", title: "every point that ran; the Pareto front joined",
+               data: { datasets: [
+                 { label: "Pareto front", data: ran.filter(x => front.has(x.i)).map(dot).sort((a, b) => a.x - b.x),
+                   showLine: true, borderColor: palette[0], backgroundColor: palette[0], pointRadius: 5 },
+                 { label: "other points", data: ran.filter(x => !front.has(x.i)).map(dot),
+                   borderColor: palette[1], backgroundColor: palette[1], pointRadius: 3 }] },
+               options: { scales: { x: { title: { display: true, text: "device share, % (the larger of ALMs and M20K, board included)" } },
+                                    y: { title: { display: true, text: "modelled input rate, M events/s" } } },
+                          plugins: { tooltip: { callbacks: { label: c => "point " + c.raw.point + ": " +
+                            fmt(c.raw.x, 1) + "%, " + fmt(c.raw.y, 2) + " Mev/s" } } } } });
+    const names = [...new Set(points.flatMap(p => Object.keys(p.parameters)))].sort();
+    s.append(table(["point", ...names, "ALMs", "M20K", "fmax MHz", "Mev/s", "p99 us", "bottleneck", "result"],
+      points.map((p, i) => ({ cells: [String(i) + (front.has(i) ? " (front)" : ""), ...names.map(n => p.parameters[n] || ""),
+        p.resources ? fmt(100 * p.resources.alm_share, 1) + "%" : "-",
+        p.resources ? fmt(100 * p.resources.m20k_share, 1) + "%" : "-",
+        p.fmax_mhz ? fmt(p.fmax_mhz, 0) : "-",
+        p.input_rate_mev_per_s !== undefined ? fmt(p.input_rate_mev_per_s, 2) : "-",
+        p.latency_us ? fmt(p.latency_us.p99, 2) : "-",
+        p.bottleneck ? p.bottleneck.kernel + (p.bottleneck.loop ? " (" + p.bottleneck.loop + ")" : "") : "-",
+        p.error ? "failed: " + p.error : (p.identical_to_reference ? "identical to the reference" : "DIFFERS from the reference")] }))));
+  }
+
   const keywords = new Set(("if else for while do return break continue switch case default goto " +
     "struct union enum typedef sizeof const volatile static inline restrict").split(" "));
   const types = new Set(("void char uchar short ushort int uint long ulong float double half bool " +
@@ -368,6 +398,7 @@
   graph();
   (data.timings || []).forEach(timing);
   depths();
+  sweep();
   images();
   sources();
   state.ready = true;
