@@ -102,6 +102,7 @@ add_library(threefold_designs STATIC
   designs/design_config.cpp
   designs/device_time.cpp
   designs/event_packets.cpp
+  designs/host_launches.cpp
   backends/kernel_arguments.cpp
   backends/unread_channels.cpp
   designs/seed_designs.cpp

@@ -371,10 +371,11 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Run a design over a stereo recording and write its disparity events (OUT.bin, OUT.csv).\n"
-      "Designs: software (the CPU reference), and the seed's kernel designs simple, hostpipes,\n"
-      "combined, channels, built from kernels/stereo/<design>.cl as golden C++, by PoCL, or as "
-      "the\n"
-      "cycle model (--target model: the same events plus a timing report; a deadlock exits 4).\n"
+      "Designs: software (the CPU reference), the seed's kernel designs simple, hostpipes,\n"
+      "combined, channels, and threefold's own streaming (the whole pipeline on the device, in\n"
+      "the SDK's own syntax), built from kernels/stereo/<design>.cl as golden C++, by PoCL, or\n"
+      "as the cycle model (--target model: the same events plus a timing report; a deadlock\n"
+      "exits 4).\n"
       "Input: LEFT RIGHT, or one file with a camera column.\n"
       "Examples:\n"
       "  threefold run --design software scene/left.dat scene/right.dat -o out/software\n"

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "designs/host_launches.hpp"
+
 namespace threefold {
 namespace {
 
@@ -14,38 +16,6 @@ namespace {
 // pixel, and every pixel of both cameras may leave at once.
 size_t output_ints(size_t input_events, const StereoParams& p) {
   return (input_events + size_t(NUM_SCR) * p.width * p.height + 1) * AGG_STRIDE;
-}
-
-KernelArg buffer_arg(std::vector<int32_t>& data, const char* name) {
-  KernelArg arg;
-  arg.kind = KernelArg::Kind::buffer;
-  arg.buffer = std::as_writable_bytes(std::span(data));
-  arg.name = name;
-  arg.element_bytes = sizeof(int32_t);
-  return arg;
-}
-
-KernelArg int_arg(int32_t value) {
-  KernelArg arg;
-  arg.value.resize(sizeof value);
-  std::memcpy(arg.value.data(), &value, sizeof value);
-  return arg;
-}
-
-// A single-work-item launch.
-KernelLaunch task(std::string kernel, std::vector<KernelArg> args, int queue = 0) {
-  KernelLaunch launch;
-  launch.kernel = std::move(kernel);
-  launch.args = std::move(args);
-  launch.queue = queue;
-  return launch;
-}
-
-KernelArg pipe_arg(const char* name) {
-  KernelArg arg;
-  arg.kind = KernelArg::Kind::host_pipe;
-  arg.name = name;
-  return arg;
 }
 
 }  // namespace

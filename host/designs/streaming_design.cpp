@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cycle/board_profile.hpp"
+#include "designs/host_launches.hpp"
 #include "frontend/sdk_hls.hpp"
 #include "golden/sdk_golden_backend.hpp"
 #include "model_cycle/sdk_model_backend.hpp"
@@ -29,28 +30,6 @@ void put_int4(std::vector<std::byte>& into, int32_t a, int32_t b, int32_t c, int
   const size_t at = into.size();
   into.resize(at + sizeof v);
   std::memcpy(into.data() + at, v, sizeof v);
-}
-
-KernelArg pipe_arg(const char* name) {
-  KernelArg arg;
-  arg.kind = KernelArg::Kind::host_pipe;
-  arg.name = name;
-  return arg;
-}
-
-KernelArg int_arg(int32_t value) {
-  KernelArg arg;
-  arg.value.resize(sizeof value);
-  std::memcpy(arg.value.data(), &value, sizeof value);
-  return arg;
-}
-
-KernelLaunch task(std::string kernel, std::vector<KernelArg> args, int queue) {
-  KernelLaunch launch;
-  launch.kernel = std::move(kernel);
-  launch.args = std::move(args);
-  launch.queue = queue;
-  return launch;
 }
 
 std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::SdkSource& source) {

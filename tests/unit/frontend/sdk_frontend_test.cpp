@@ -213,5 +213,23 @@ TEST(SdkFrontend, HonoursPragmaIiInTheEstimate) {
   EXPECT_EQ(k->loops[0].ii_reason, "#pragma ii 2");
 }
 
+TEST(SdkFrontend, PricesPrivateArraysOverSixtyFourBytesAsMemories) {
+  SdkModule m = compile("private_arrays.cl");
+  prepare_for_hls(m);
+  const DesignEstimate estimate = estimate_sdk_module("private_arrays", *m.module);
+  ASSERT_EQ(estimate.kernels.size(), 1u);
+  const KernelEstimate& k = estimate.kernels[0];
+  ASSERT_EQ(k.memories.size(), 1u);  // history; recent (32 bytes) is registers
+  EXPECT_EQ(k.memories[0].words, 1024u);
+  EXPECT_EQ(k.memories[0].width_bits, 32);
+  EXPECT_GE(k.memories[0].resources.m20k_blocks, 1);
+  // The loop's II comes from history's read-modify-write through memory, not from recent's.
+  const auto loop = std::find_if(k.loops.begin(), k.loops.end(),
+                                 [](const LoopEstimate& l) { return !l.trip_count.has_value(); });
+  ASSERT_NE(loop, k.loops.end());
+  EXPECT_GT(loop->ii, 1);
+  EXPECT_NE(loop->ii_reason.find("through memory history"), std::string::npos) << loop->ii_reason;
+}
+
 }  // namespace
 }  // namespace threefold::model
