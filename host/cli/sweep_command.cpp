@@ -197,7 +197,7 @@ void run_sweep(const SweepArgs& args) {
                               {"error", "no result was written for this point"}};
     if (stored->contains("error")) {
       ++failed;
-      fmt::print(stderr, "point {} ({}): {}\n", i, sweep::point_text(spec.points[i]),
+      fmt::print("point {} ({}) failed: {}\n", i, sweep::point_text(spec.points[i]),
                  stored->at("error").get<std::string>());
     }
     results.push_back(std::move(*stored));
@@ -213,7 +213,7 @@ void run_sweep(const SweepArgs& args) {
   // A point that fails (a ring too small for the stream, a deadlock) is a result of the sweep,
   // listed and kept in the CSV; the sweep fails only when no point ran at all.
   if (failed > 0)
-    fmt::print(stderr, "{} of {} points failed (their error is in results.csv)\n", failed,
+    fmt::print("{} of {} points failed (their error is in results.csv)\n", failed,
                spec.points.size());
   if (failed == spec.points.size()) throw ExitStatus{2};
 }
