@@ -322,6 +322,19 @@ add_test(NAME sweep/slurm_same_as_local
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm slurm)
 set_tests_properties(sweep/slurm_same_as_local PROPERTIES LABELS "model;slurm" TIMEOUT 300
                      SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# The streaming design's host pipes are timed by the board profile: at 100 ns per 16-byte word
+# the pipe carries at most 10 M events/s, so the modelled input rate must stay below that bound
+# (and not far below: on nstlogo the device is much faster than the pipe; its memories'
+# initialisation is the rest).
+add_test(NAME streaming/host_pipe_bounds_the_rate
+         COMMAND ${CMAKE_COMMAND} -DJSON=${CMAKE_CURRENT_BINARY_DIR}/streaming_pipe_bound.json
+                 -DKEY=kernel_event_rate_ev_per_s -DMIN=5000000 -DMAX=10000000
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_json_number.cmake --
+                 $<TARGET_FILE:threefold> run --design streaming --target model
+                 --board-set host_pipe_ns_per_word=100 ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt
+                 --left-camera 1 --sensor 128x128 -o ${CMAKE_CURRENT_BINARY_DIR}/streaming_pipe_bound
+                 --timing-json ${CMAKE_CURRENT_BINARY_DIR}/streaming_pipe_bound.json)
+set_tests_properties(streaming/host_pipe_bounds_the_rate PROPERTIES LABELS model TIMEOUT 120)
 # ---- end: sweeps ------------------------------------------------------------------------------
 
 # ---- users' kernels, one per construct, through testbench files on golden, ir and the model ----

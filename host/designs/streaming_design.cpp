@@ -32,7 +32,8 @@ void put_int4(std::vector<std::byte>& into, int32_t a, int32_t b, int32_t c, int
   std::memcpy(into.data() + at, v, sizeof v);
 }
 
-std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::SdkSource& source) {
+std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::SdkSource& source,
+                                            const model::BoardProfile& board) {
   switch (spec.target) {
     case Target::golden:
       return make_sdk_thread_backend(source, false, thread_build_timeout);
@@ -41,9 +42,6 @@ std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::Sd
     case Target::pocl:
       return make_sdk_pocl_backend(source, thread_build_timeout);
     case Target::model: {
-      model::BoardProfile board = model::BoardProfile::load(spec.model.board);
-      for (const std::string& assignment : spec.model.board_overrides)
-        board.override_with(assignment);
       SdkModelOptions options;
       options.clock_mhz = spec.model.clock_mhz;
       options.depths = spec.model.depths;
@@ -54,11 +52,11 @@ std::unique_ptr<KernelBackend> make_backend(const RunSpec& spec, const model::Sd
   throw std::logic_error("unknown target");
 }
 
-model::TimingReport timing_report(const RunSpec& spec, const BackendResult& result,
-                                  const DesignRun& run) {
+model::TimingReport timing_report(const RunSpec& spec, const model::BoardProfile& board,
+                                  const BackendResult& result, const DesignRun& run) {
   model::TimingReport r;
   r.design = std::string(streaming_design_name);
-  r.board = model::BoardProfile::load(spec.model.board).name;
+  r.board = board.name;
   r.clock_mhz = result.clock_mhz;
   r.estimated_fmax_mhz = spec.model.clock_mhz > 0 ? 0 : result.clock_mhz;
   r.total_cycles = result.cycles;
@@ -103,7 +101,9 @@ RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
   const StereoParams& params = spec.config.params;
   const auto start = std::chrono::steady_clock::now();
   const model::SdkSource source = streaming_source(spec.config.defines());
-  std::unique_ptr<KernelBackend> backend = make_backend(spec, source);
+  model::BoardProfile board = model::BoardProfile::load(spec.model.board);
+  for (const std::string& assignment : spec.model.board_overrides) board.override_with(assignment);
+  std::unique_ptr<KernelBackend> backend = make_backend(spec, source, board);
 
   // The whole stream goes in at once (the builds of users' kernel files take host pipes whole),
   // each event as (t, x | y << 16, p | camera << 8, 0), then the end event.
@@ -181,7 +181,7 @@ RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
   run.counts.disparity_events = disparities;
   outcome.execution_mode = backend->execution_mode();
   outcome.channel_max_fill = run.backend.channel_max_fill;
-  if (spec.target == Target::model) outcome.timing = timing_report(spec, run.backend, run);
+  if (spec.target == Target::model) outcome.timing = timing_report(spec, board, run.backend, run);
   return outcome;
 }
 

@@ -49,6 +49,23 @@ void model_barrier(unsigned flags) {
   tf_rt_barrier(flags);
 }
 
+// A host pipe's transfer time per value, exact over many values (3.5 cycles a word is 7 cycles
+// every two words, not 4 every one). A transfer starts when the previous one has ended, or now.
+class WordPacing {
+ public:
+  explicit WordPacing(double cycles_per_word) : cycles_(cycles_per_word) {}
+  void transfer(model::CycleSim& sim) {
+    if (cycles_ <= 0) return;
+    free_at_ = std::max(free_at_, double(sim.now_cycles())) + cycles_;
+    const auto end = uint64_t(std::llround(free_at_));
+    if (end > sim.now_cycles()) sim.wait_cycles(end - sim.now_cycles());
+  }
+
+ private:
+  double cycles_;
+  double free_at_ = 0;
+};
+
 class SdkModelBackend final : public KernelBackend {
  public:
   SdkModelBackend(std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options)
@@ -140,15 +157,15 @@ class SdkModelBackend final : public KernelBackend {
             auto* fn = native_->object->function<void(void**)>(e->launch_symbol.c_str());
             sim.launch_autorun(model::display_kernel_name(e->function), [fn] { fn(nullptr); });
           }
-      const auto word_cycles =
-          uint64_t(std::llround(options_.host_pipe_ns_per_word * sim.clock_mhz() / 1e3));
+      const double word_cycles = options_.host_pipe_ns_per_word * sim.clock_mhz() / 1e3;
       for (const HostStream& s : streams_) {
         void* address = stream_address(s.name);
         if (s.host_writes) {
           sim.spawn_host([&sim, &s, address, word_cycles] {
+            WordPacing pacing(word_cycles);
             for (size_t at = 0; at + size_t(s.value_bytes) <= s.input.size();
                  at += size_t(s.value_bytes)) {
-              if (word_cycles > 0) sim.wait_cycles(word_cycles);
+              pacing.transfer(sim);
               sim.host_write_bytes(address, s.input.data() + at, s.value_bytes, sim.now_cycles());
             }
           });
@@ -158,9 +175,10 @@ class SdkModelBackend final : public KernelBackend {
           sim.spawn_host([&sim, &s, address, &result, word_cycles] {
             std::vector<std::byte>& out = result.stream_outputs[s.name];
             model::LatencyHistogram& latency = result.stream_latency[s.name];
+            WordPacing pacing(word_cycles);
             for (uint64_t got = 0; got < s.count; ++got) {
               const model::FifoEntry entry = sim.host_read(address);
-              if (word_cycles > 0) sim.wait_cycles(word_cycles);
+              pacing.transfer(sim);
               const auto* bytes = reinterpret_cast<const std::byte*>(entry.bytes);
               out.insert(out.end(), bytes, bytes + s.value_bytes);
               if (!s.end_prefix.empty() && s.end_prefix.size() <= size_t(s.value_bytes) &&

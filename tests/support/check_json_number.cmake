@@ -1,0 +1,15 @@
+# cmake -DJSON=FILE -DKEY=NAME -DMIN=A -DMAX=B -P check_json_number.cmake -- COMMAND...
+# Runs COMMAND (which writes FILE), then checks that FILE's top-level number KEY lies in [A, B].
+include(${CMAKE_CURRENT_LIST_DIR}/arguments_after_dashes.cmake)
+set(command ${after_dashes})
+file(REMOVE ${JSON})
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "command failed (${status}):\n${out}\n${err}")
+endif()
+file(READ ${JSON} text)
+string(JSON value GET "${text}" ${KEY})
+if(value LESS ${MIN} OR value GREATER ${MAX})
+  message(FATAL_ERROR "${KEY} = ${value}, expected ${MIN} to ${MAX}")
+endif()
+message(STATUS "${KEY} = ${value} (expected ${MIN} to ${MAX})")
