@@ -8,10 +8,11 @@ set -euo pipefail
 build_dir=$1
 seconds=${2:-30}
 root=$(cd "$(dirname "$0")/.." && pwd)
-targets=(dat evt2 evt3 text csv testbench board costs frontend)
+targets=(dat evt2 evt3 text csv testbench sweep board costs frontend)
 seeds_of() {
   case $1 in
     testbench) echo "$root/tests/testbenches" ;;
+    sweep) echo "$root/testbench/sweeps" ;;
     board | costs) echo "$root/model/data" ;;
     frontend) echo "$root/tests/kernels/sdk" ;;
     *) echo "$root/tests/fuzz/corpus/$1" ;;

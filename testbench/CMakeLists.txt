@@ -16,10 +16,13 @@ target_link_libraries(threefold_testbench_runner PUBLIC threefold_testbench_file
 
 # Design-space sweeps (sweep files: points estimated and run on the cycle model, locally or as a
 # Slurm job array).
-add_library(threefold_sweep STATIC sweep/sweep_file.cpp sweep/sweep_point.cpp
-            sweep/sweep_results.cpp sweep/slurm_array.cpp)
-target_link_libraries(threefold_sweep PUBLIC threefold_testbench_file threefold_runner
-                      nlohmann_json::nlohmann_json PRIVATE yaml-cpp threefold_warnings)
+add_library(threefold_sweep_file STATIC sweep/sweep_file.cpp)
+target_link_libraries(threefold_sweep_file PUBLIC threefold_testbench_file threefold_designs
+                      PRIVATE yaml-cpp threefold_warnings)
+add_library(threefold_sweep STATIC sweep/sweep_point.cpp sweep/sweep_results.cpp
+            sweep/slurm_array.cpp)
+target_link_libraries(threefold_sweep PUBLIC threefold_sweep_file threefold_runner
+                      nlohmann_json::nlohmann_json PRIVATE threefold_warnings)
 
 # The three-way testbench: every seed design on golden, pocl and the cycle model over the same
 # recordings, through `threefold verify` as a user runs it. Passing is its exit status 0: every

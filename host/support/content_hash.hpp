@@ -2,6 +2,7 @@
 // The one hash of threefold's cache keys: 64-bit FNV-1a (stable across runs and machines, unlike
 // std::hash), chained by passing the previous hash as the seed.
 #include <cstdint>
+#include <filesystem>
 #include <string_view>
 
 namespace threefold {
@@ -13,6 +14,10 @@ constexpr uint64_t content_hash(std::string_view text, uint64_t seed = content_h
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return hash;
 }
+
+// Chains every file under `folder` (names and contents, in name order) into `seed`.
+uint64_t folder_contents_hash(const std::filesystem::path& folder,
+                              uint64_t seed = content_hash_seed);
 
 // Chains every file under kernels/ (the kernel files and every header they can include) into
 // `seed`, so cache keys go stale with any of them.

@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "cycle/cycle_sim.hpp"
 #include "designs/design_runner.hpp"
 #include "designs/streaming_design.hpp"
+#include "estimator/cost_model.hpp"
 #include "estimator/design_estimate.hpp"
 #include "stereo/software_pipeline.hpp"
 #include "stereo/stereo_recording.hpp"
@@ -73,12 +77,31 @@ nlohmann::json bottleneck_json(const model::TimingReport& timing,
   return j;
 }
 
+// A stream file's contents, hashed once per process (a sweep asks for every point's key).
+uint64_t stream_hash(const std::filesystem::path& file, uint64_t seed) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, uint64_t> hashes;
+  const std::lock_guard lock(mutex);
+  auto [it, added] = hashes.try_emplace(file, 0);
+  if (added) {
+    std::ifstream in(file, std::ios::binary);
+    std::string block(1 << 16, '\0');
+    uint64_t hash = content_hash(file.string());
+    while (in.read(block.data(), std::streamsize(block.size())) || in.gcount() > 0)
+      hash = content_hash(std::string_view(block.data(), size_t(in.gcount())), hash);
+    it->second = hash;
+  }
+  return content_hash(std::to_string(it->second), seed);
+}
+
 }  // namespace
 
 std::string point_key(const SweepSpec& spec, const SweepPoint& point) {
   uint64_t hash = content_hash(spec.design);
   for (const auto& [name, value] : point) hash = content_hash(name + "=" + value + ";", hash);
-  for (const auto& file : point_stream(spec, point).files) hash = content_hash(file.string(), hash);
+  for (const auto& file : point_stream(spec, point).files) hash = stream_hash(file, hash);
+  // The kernels, and the estimator's and the board's figures, make the result too.
+  hash = folder_contents_hash(model::model_data_dir(), hash);
   return fmt::format("{:016x}", kernel_sources_hash(hash));
 }
 

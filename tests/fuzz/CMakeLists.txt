@@ -1,5 +1,5 @@
 # libFuzzer targets, built only with -DTHREEFOLD_FUZZ=ON and clang (make fuzz; make test builds
-# them and runs each for a few seconds): every event reader, the testbench-file reader, the JSON
+# them and runs each for a few seconds): every event reader, the testbench- and sweep-file readers, the JSON
 # data loaders and the SDK front end. Seeds: corpus/<reader>, and the repo's own testbench, kernel
 # and data files (scripts/fuzz.sh).
 add_custom_target(fuzz_targets)
@@ -19,6 +19,7 @@ foreach(reader dat evt2 evt3 text csv)
   fuzz_target(${reader} fuzz_reader.cpp FORMAT ${reader} LIBS threefold_io)
 endforeach()
 fuzz_target(testbench fuzz_testbench.cpp LIBS threefold_testbench_file)
+fuzz_target(sweep fuzz_sweep.cpp LIBS threefold_sweep_file)
 fuzz_target(board fuzz_json_data.cpp FORMAT board LIBS threefold_cycle)
 fuzz_target(costs fuzz_json_data.cpp FORMAT costs LIBS threefold_model)
 fuzz_target(frontend fuzz_frontend.cpp LIBS threefold_frontend)
