@@ -236,9 +236,10 @@ void run_point(const PointArgs& args) {
   if (index < 0 || size_t(index) >= spec.points.size())
     throw CLI::ValidationError("--index",
                                fmt::format("the sweep has points 0 to {}", spec.points.size() - 1));
-  const nlohmann::json result = sweep::run_sweep_point(spec, spec.points[size_t(index)]);
-  sweep::store_result(args.out, result);
-  if (result.contains("error")) throw ExitStatus{2};
+  // A point that failed (a ring too small, a deadlock) is a result like any other: stored, and
+  // the process ends well, so a Slurm array with such points still finishes (sbatch --wait
+  // would fail on a task's non-zero status). Only a point that could not be stored fails.
+  sweep::store_result(args.out, sweep::run_sweep_point(spec, spec.points[size_t(index)]));
 }
 
 }  // namespace

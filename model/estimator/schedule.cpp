@@ -151,11 +151,17 @@ void limit_by_memory_pairs(const llvm::Value* object,
 
 void limit_by_memory(const llvm::Loop& loop, const LevelSchedule& s, llvm::ScalarEvolution& se,
                      const llvm::Function& f, const Analysis& a, IiLimit& limit) {
-  std::map<const llvm::Value*, std::vector<const llvm::Instruction*>> accesses;
+  // Memories in the order of their first access, not of their addresses: of two recurrences
+  // as long, the one reported must not depend on where the process allocated them.
+  std::vector<std::pair<const llvm::Value*, std::vector<const llvm::Instruction*>>> accesses;
+  std::map<const llvm::Value*, size_t> index;
   for (const llvm::Instruction* inst : s.order)
     if (auto access = memory_access(*inst);
-        access && !private_array_in_registers(*access->object, a))
-      accesses[access->object].push_back(inst);
+        access && !private_array_in_registers(*access->object, a)) {
+      auto [it, added] = index.try_emplace(access->object, accesses.size());
+      if (added) accesses.push_back({access->object, {}});
+      accesses[it->second].second.push_back(inst);
+    }
   for (const auto& [object, list] : accesses)
     if (may_carry_through_memory(list, loop, se)) limit_by_memory_pairs(object, list, s, f, limit);
 }

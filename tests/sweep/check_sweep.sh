@@ -17,9 +17,16 @@ rows=$(($(wc -l <"$work/local/results.csv") - 1))
 python3 - "$work/local/results.json" <<'PY'
 import json, sys
 points = json.load(open(sys.argv[1]))["points"]
-bad = [p["parameters"] for p in points if "error" in p or not p.get("identical_to_reference")]
+# A point with one-entry rings must fail with the overflow; every other must run and equal the
+# software reference.
+too_small = [p for p in points if p["parameters"].get("AGG_QUEUE_DEPTH") == "1"]
+others = [p for p in points if p not in too_small]
+bad = [p["parameters"] for p in others if "error" in p or not p.get("identical_to_reference")]
 if bad:
     sys.exit(f"points that failed or differ from the reference: {bad}")
+for p in too_small:
+    if "overflowed" not in p.get("error", ""):
+        sys.exit(f"a point with one-entry rings did not fail with the overflow: {p}")
 PY
 case $mode in
   local)
