@@ -205,20 +205,13 @@ void print_streaming_limits(const RunArgs& args, const model::TimingReport& timi
   limit(fmt::format("host pipe, {:.0f} ns per 16-byte word (the model's)",
                     board["host_pipe_ns_per_word"]),
         host_pipe);
-  const model::KernelStats* busiest = nullptr;
-  for (const model::KernelStats& k : timing.kernels)
-    if (!busiest || k.busy_cycles > busiest->busy_cycles) busiest = &k;
-  if (busiest)
-    for (const model::KernelEstimate& k : estimate.kernels)
-      if (k.name == busiest->name && k.critical_loop) {
-        const model::LoopEstimate& loop = k.loops[*k.critical_loop];
-        fmt::print(
-            "  bottleneck: {} ({:.1f}% busy), its loop at {} with II {} ({}), {:.2f} "
-            "cycles per input event\n",
-            k.name, 100.0 * double(busiest->busy_cycles) / double(timing.total_cycles),
-            loop.location, loop.ii, loop.ii_reason,
-            double(busiest->busy_cycles) / double(timing.input_events));
-      }
+  if (const Bottleneck b = find_bottleneck(timing, estimate); b.kernel && b.loop)
+    fmt::print(
+        "  bottleneck: {} ({:.1f}% busy), its loop at {} with II {} ({}), {:.2f} "
+        "cycles per input event\n",
+        b.kernel->name, 100.0 * double(b.kernel->busy_cycles) / double(timing.total_cycles),
+        b.loop->location, b.loop->ii, b.loop->ii_reason,
+        double(b.kernel->busy_cycles) / double(timing.input_events));
   const double alms = estimate.total.alms / estimate.device.alms;
   const double m20k = estimate.total.m20k_blocks / estimate.device.m20k_blocks;
   fmt::print(

@@ -96,6 +96,17 @@ model::DesignEstimate estimate_streaming_design(const std::map<std::string, std:
   return model::estimate_sdk_module(std::string(streaming_design_name), *module.module, cost_model);
 }
 
+Bottleneck find_bottleneck(const model::TimingReport& timing,
+                           const model::DesignEstimate& estimate) {
+  Bottleneck b;
+  for (const model::KernelStats& k : timing.kernels)
+    if (!b.kernel || k.busy_cycles > b.kernel->busy_cycles) b.kernel = &k;
+  if (b.kernel)
+    for (const model::KernelEstimate& k : estimate.kernels)
+      if (k.name == b.kernel->name && k.critical_loop) b.loop = &k.loops[*k.critical_loop];
+  return b;
+}
+
 RunOutcome run_streaming_design(const RunSpec& spec, EventPackets& packets,
                                 const DeviceTimeWindow& window, const DesignOutputs& outputs) {
   const StereoParams& params = spec.config.params;

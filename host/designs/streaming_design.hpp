@@ -24,6 +24,15 @@ model::SdkSource streaming_source(const std::map<std::string, std::string>& defi
 model::DesignEstimate estimate_streaming_design(const std::map<std::string, std::string>& defines,
                                                 const std::string& cost_model = "stratixv");
 
+// The kernel busiest on the model and the loop the estimator says limits it (either may be
+// missing): where a design's time goes, for run's limits and a sweep's results.
+struct Bottleneck {
+  const model::KernelStats* kernel = nullptr;
+  const model::LoopEstimate* loop = nullptr;
+};
+Bottleneck find_bottleneck(const model::TimingReport& timing,
+                           const model::DesignEstimate& estimate);
+
 // Runs the design on spec.target; the timing report on Target::model. Throws
 // std::runtime_error when an aggregation ring overflowed (the output would not be the
 // algorithm's: AGG_QUEUE_DEPTH too small for the stream), model::DeadlockError on a deadlock.

@@ -59,21 +59,17 @@ nlohmann::json resources_json(const model::DesignEstimate& e) {
 // The kernel busiest on the model, with the loop the estimator says limits it.
 nlohmann::json bottleneck_json(const model::TimingReport& timing,
                                const model::DesignEstimate& estimate) {
-  const model::KernelStats* busiest = nullptr;
-  for (const model::KernelStats& k : timing.kernels)
-    if (!busiest || k.busy_cycles > busiest->busy_cycles) busiest = &k;
-  if (!busiest) return nullptr;
+  const Bottleneck b = find_bottleneck(timing, estimate);
+  if (!b.kernel) return nullptr;
   nlohmann::json j = {
-      {"kernel", busiest->name},
+      {"kernel", b.kernel->name},
       {"busy_share",
-       timing.total_cycles ? double(busiest->busy_cycles) / double(timing.total_cycles) : 0.0}};
-  for (const model::KernelEstimate& k : estimate.kernels)
-    if (k.name == busiest->name && k.critical_loop) {
-      const model::LoopEstimate& loop = k.loops[*k.critical_loop];
-      j["loop"] = loop.location;
-      j["ii"] = loop.ii;
-      j["ii_reason"] = loop.ii_reason;
-    }
+       timing.total_cycles ? double(b.kernel->busy_cycles) / double(timing.total_cycles) : 0.0}};
+  if (b.loop) {
+    j["loop"] = b.loop->location;
+    j["ii"] = b.loop->ii;
+    j["ii_reason"] = b.loop->ii_reason;
+  }
   return j;
 }
 
