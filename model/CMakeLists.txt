@@ -9,6 +9,7 @@ add_library(threefold_frontend STATIC
   frontend/debug_location.cpp
   frontend/kernel_ir.cpp
   frontend/sdk_frontend.cpp
+  frontend/single_work_item.cpp
   frontend/sdk_hls.cpp
   frontend/sdk_prelude.cpp
 )
@@ -31,6 +32,7 @@ add_library(threefold_model STATIC
   estimator/memories.cpp
   estimator/resources.cpp
   estimator/schedule.cpp
+  native/kernel_memories.cpp
   native/launch_entry.cpp
   native/native_module.cpp
   native/sdk_native_build.cpp

@@ -66,6 +66,44 @@ echo
 echo "== a design-space sweep with -j 2 (threefold sweep: points per minute on this machine)"
 "$build_dir/threefold" sweep "$build_dir/sweeps/streaming_demo.yaml" -o "$build_dir/bench/sweep" -j 2 --again
 echo
+echo "== issue 15: an unmodified OpenCL host program on the threefold platform's model device"
+echo "   against the same program on PoCL (tests/platform/hosts/host_vector_ops.cpp, 262,144"
+echo "   work-items; wall time of one run each, after one warm-up run that fills the caches)"
+platform_out="$build_dir/bench/platform"
+mkdir -p "$platform_out"
+vector_host="$build_dir/tests/platform_host_vector_ops"
+vector_cl="$(dirname "$0")/../tests/platform/kernels/vector_ops.cl"
+"$build_dir/threefold" aoc "$vector_cl" -o "$platform_out/vector_ops.aocx" > /dev/null
+wall_s() {  # wall_s ENV... -- ARGS...: the host program's wall time in seconds
+  local env=()
+  while [ "$1" != "--" ]; do env+=("$1"); shift; done
+  shift
+  local start end
+  start=$(date +%s.%N)
+  env "${env[@]}" "$vector_host" "$@" --size 262144 > /dev/null 2>&1 || { echo "bench: the host program failed" >&2; exit 1; }
+  end=$(date +%s.%N)
+  awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
+}
+pocl_env=(OCL_ICD_VENDORS=/etc/OpenCL/vendors)
+model_env=(OCL_ICD_VENDORS="$build_dir/icd" THREEFOLD_DEVICES=model THREEFOLD_QUIET=1)
+wall_s "${pocl_env[@]}" -- --source "$vector_cl" --platform "Portable Computing Language" > /dev/null
+wall_s "${model_env[@]}" -- --aocx "$platform_out/vector_ops.aocx" > /dev/null
+pocl_s=$(wall_s "${pocl_env[@]}" -- --source "$vector_cl" --platform "Portable Computing Language")
+model_s=$(wall_s "${model_env[@]}" -- --aocx "$platform_out/vector_ops.aocx")
+echo "PoCL ${pocl_s} s, threefold model device ${model_s} s: the model device takes" \
+  "$(awk -v a="$pocl_s" -v b="$model_s" 'BEGIN { printf "%.1f", b / a }')x PoCL's wall time"
+echo
+echo "== issue 15: the seed's simple design's PoCL host program on the threefold model device"
+echo "   against threefold run --target model, bundled scene (modelled times)"
+out=$("$build_dir/threefold" run --design simple --target model "$scene/left.dat" "$scene/right.dat" \
+  -o "$platform_out/simple_model")
+grep -E "^  (modelled time|input rate|kernel-only rate)|^    (PCIe|host work|kernel launches)" <<<"$out"
+OCL_ICD_VENDORS="$build_dir/icd" THREEFOLD_DEVICES=model THREEFOLD_REPORT="$platform_out/simple_platform.json" \
+  "$build_dir/threefold" run --design simple --target pocl "$scene/left.dat" "$scene/right.dat" \
+  -o "$platform_out/simple_platform" 2>&1 | grep -E "^threefold platform|^  modelled device time"
+cmp -s "$platform_out/simple_model.bin" "$platform_out/simple_platform.bin" &&
+  echo "disparity events: byte-identical" || { echo "bench: the platform's disparity events differ"; exit 1; }
+echo
 huge="$build_dir/bench/huge"
 # bounded_memory WHAT SMALL LARGE RUN-ARGS...: `threefold run RUN-ARGS` on the bundled scene tiled
 # to SMALL and LARGE events, disparity events written; its figures, and the peak RSS ratio

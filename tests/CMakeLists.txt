@@ -351,7 +351,8 @@ function(testbench_golden name status)
 endfunction()
 foreach(name compute_units autorun_stage polling_consumer local_barrier_wg16 local_barrier_wg64
              host_pipe_loopback ii_two vector_channels wait_between_launches ndrange_compute_units
-             dialect local_channel_groups local_channel_one_group hdl_function simd_scale builtins)
+             dialect local_channel_groups local_channel_one_group hdl_function simd_scale builtins
+             kernel_memory)
   testbench_golden(${name} 0)
 endforeach()
 testbench_golden(autorun_deadlock 4)
@@ -474,3 +475,91 @@ testbench_command(sdk_out_of_bounds_helper_model 1 testbench_out_of_bounds_helpe
 threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
   SOURCES model/sdk_model_timing_test.cpp
   LIBS threefold_testbench_runner)
+
+# ---- the threefold OpenCL platform (issue 15): unmodified host programs, .aocx from aoc -------
+# The host programs link only the ICD loader; the loader finds threefold through OCL_ICD_VENDORS.
+foreach(host vector_ops channel_pipeline api_misuse)
+  add_executable(platform_host_${host} platform/hosts/host_${host}.cpp)
+  target_link_libraries(platform_host_${host} PRIVATE OpenCL::OpenCL)
+  add_dependencies(platform_host_${host} threefold_opencl)
+endforeach()
+set(platform_out ${CMAKE_CURRENT_BINARY_DIR}/platform)
+foreach(kernels vector_ops channel_pipeline)
+  add_test(NAME platform/aoc_${kernels}
+           COMMAND threefold aoc ${CMAKE_CURRENT_SOURCE_DIR}/platform/kernels/${kernels}.cl
+                   -o ${platform_out}/${kernels}.aocx -board=de5net)
+  set_tests_properties(platform/aoc_${kernels} PROPERTIES LABELS platform FIXTURES_SETUP
+                       aocx_${kernels} TIMEOUT 120)
+endforeach()
+file(MAKE_DIRECTORY ${platform_out})
+# check_host.sh WHAT: the same stdout on PoCL (from source) and both threefold devices, or on
+# the two threefold devices only (PoCL rejects Intel channels), or a given exit status.
+function(platform_host_test name what host kernels)
+  add_test(NAME platform/${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_host.sh ${name} ${what}
+                   ${CMAKE_BINARY_DIR}/icd ${platform_out} ${platform_out}/${kernels}.aocx
+                   ${CMAKE_CURRENT_SOURCE_DIR}/platform/kernels/${kernels}.cl
+                   $<TARGET_FILE:platform_host_${host}> ${ARGN})
+  set_tests_properties(platform/${name} PROPERTIES LABELS platform FIXTURES_REQUIRED
+                       aocx_${kernels} TIMEOUT 300)
+endfunction()
+platform_host_test(vector_ops_pocl_golden_model pocl-golden-model vector_ops vector_ops)
+platform_host_test(channel_pipeline_golden_model golden-model channel_pipeline channel_pipeline)
+platform_host_test(channel_pipeline_deadlock status=4 channel_pipeline channel_pipeline
+                   --forget-producer)
+platform_host_test(api_misuse_threefold golden-model api_misuse vector_ops --threefold)
+platform_host_test(api_misuse_out_of_bounds status=1 api_misuse vector_ops --out-of-bounds)
+add_test(NAME platform/api_misuse_pocl
+         COMMAND env OCL_ICD_VENDORS=/etc/OpenCL/vendors $<TARGET_FILE:platform_host_api_misuse>
+                 --source ${CMAKE_CURRENT_SOURCE_DIR}/platform/kernels/vector_ops.cl
+                 --platform "Portable Computing Language" --no-use-after-release)
+set_tests_properties(platform/api_misuse_pocl PROPERTIES LABELS "platform;pocl" TIMEOUT 300)
+# On the model device, events' profiling times are the modelled times: the kernels' add up to
+# the device report's kernel time, a write's is the board profile's PCIe time.
+add_test(NAME platform/model_profiling_is_modelled_time
+         COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:platform_host_vector_ops>
+                 -DAOCX=${platform_out}/vector_ops.aocx -DICD=${CMAKE_BINARY_DIR}/icd
+                 -DREPORT=${platform_out}/vector_ops_report.json
+                 -DBOARD=${CMAKE_SOURCE_DIR}/model/data/board_de5net.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_profiling.cmake)
+set_tests_properties(platform/model_profiling_is_modelled_time PROPERTIES LABELS platform
+                     FIXTURES_REQUIRED aocx_vector_ops TIMEOUT 300)
+# The seed designs' PoCL host programs, unchanged, on the threefold platform's devices: the same
+# disparity events as on PoCL. channels runs its two kernels on two queues with --pocl-mode
+# concurrent (the platform's one compute unit would make the host program run them one after
+# the other, which deadlocks on the SDK's depth-1 channel). hostpipes is not among them: its
+# PoCL host program drives the portability header's ring-buffer emulation of host pipes, which
+# a platform that is the SDK does not build (host/platform/README.md).
+foreach(design simple combined channels)
+  add_test(NAME platform/seed_${design}_pocl_host_program
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_seed_host.sh $<TARGET_FILE:threefold>
+                   ${CMAKE_BINARY_DIR}/icd ${platform_out} ${design}
+                   ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt --left-camera 1
+                   --sensor 128x128 --pocl-mode concurrent)
+  set_tests_properties(platform/seed_${design}_pocl_host_program PROPERTIES
+                       LABELS "platform;pocl" TIMEOUT 300)
+endforeach()
+# The OpenCL functions the platform implements (host/platform/README.md points here).
+add_test(NAME platform/api_table
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/platform_api.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> platform --api)
+set_tests_properties(platform/api_table PROPERTIES LABELS platform TIMEOUT 60)
+# aoc refuses what threefold check reports as an error, and writes no .aocx then.
+add_test(NAME platform/aoc_refuses_two_writers
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/platform_aoc_two_writers.txt
+                 -DABSENT=${platform_out}/two_writers.aocx -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> aoc tests/kernels/sdk/two_writers.cl
+                    -o ${platform_out}/two_writers.aocx -board=de5net)
+set_tests_properties(platform/aoc_refuses_two_writers PROPERTIES LABELS platform TIMEOUT 60)
+# The model device honours channel depths: the channel host program's report has every channel
+# within its depth and the producer's full (THREEFOLD_REPORT).
+add_test(NAME platform/model_honours_channel_depths
+         COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:platform_host_channel_pipeline>
+                 -DAOCX=${platform_out}/channel_pipeline.aocx -DICD=${CMAKE_BINARY_DIR}/icd
+                 -DREPORT=${platform_out}/channel_pipeline_report.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_channel_depths.cmake)
+set_tests_properties(platform/model_honours_channel_depths PROPERTIES LABELS platform
+                     FIXTURES_REQUIRED aocx_channel_pipeline TIMEOUT 300)

@@ -28,6 +28,9 @@ struct KernelArg {
   uint64_t element_bytes = 1;    // buffer: its element size, for out-of-bounds reports
   std::vector<std::byte> value;  // value: the parameter's bytes (scalar, vector, struct)
   uint64_t local_bytes = 0;      // local_bytes: a __local pointer's size per work-group
+  // buffer: which way its contents must travel, as the host program knows it. A build that
+  // copies buffers (pocl) moves an input only to the device and an output only back.
+  enum class Direction { both, to_device, from_device } direction = Direction::both;
 };
 
 struct KernelLaunch {
@@ -63,6 +66,12 @@ struct BackendResult {
   // The cycle model only: per stream the host read, each value's latency from the arrival of the
   // input it derives from to the host reading it.
   std::map<std::string, model::LatencyHistogram> stream_latency;
+  // The cycle model only: per launch, in the order launch() was called, when it started and
+  // ended (cycles since the first launch), its compute units together.
+  struct LaunchSpan {
+    uint64_t start_cycle = 0, end_cycle = 0;
+  };
+  std::vector<LaunchSpan> launch_spans;
 };
 
 // The host program's time, on the builds that model it (the cycle model): the program says

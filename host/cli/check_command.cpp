@@ -19,7 +19,10 @@ struct CheckOptions {
 std::string kernel_kind(const model::KernelInfo& k) {
   std::vector<std::string> parts;
   if (k.autorun) parts.push_back("autorun");
-  parts.push_back(k.single_work_item() ? "single work-item" : "NDRange");
+  const bool declared = k.task || k.autorun || k.max_global_work_dim == 0;
+  parts.push_back(!k.single_work_item() ? "NDRange"
+                  : declared            ? "single work-item"
+                                        : "single work-item: calls no work-item function");
   if (k.total_compute_units() > 1)
     parts.push_back(fmt::format("{} compute units", k.total_compute_units()));
   if (k.simd_work_items > 1) parts.push_back(fmt::format("SIMD {}", k.simd_work_items));

@@ -2,6 +2,9 @@
 // Each subcommand registers itself on the application; main() only dispatches.
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <vector>
+
 namespace threefold::cli {
 
 // Thrown by a command that finished its report but must end with a non-zero status.
@@ -21,5 +24,10 @@ void add_estimate_command(CLI::App& app);
 void add_depths_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_aoc_command(CLI::App& app);
+void add_platform_command(CLI::App& app);
+
+// argv with aoc's one-dash long options (-board=NAME) turned into the CLI's, for `aoc`.
+std::vector<std::string> aoc_style_arguments(int argc, char** argv);
 
 }  // namespace threefold::cli

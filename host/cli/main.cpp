@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
@@ -30,8 +31,13 @@ int main(int argc, char** argv) {
   threefold::cli::add_depths_command(app);
   threefold::cli::add_check_command(app);
   threefold::cli::add_sweep_command(app);
+  threefold::cli::add_aoc_command(app);
+  threefold::cli::add_platform_command(app);
   try {
-    app.parse(argc, argv);
+    std::vector<std::string> args = threefold::cli::aoc_style_arguments(argc, argv);
+    args.erase(args.begin());                // the program's name
+    std::reverse(args.begin(), args.end());  // CLI11 takes them last first
+    app.parse(std::move(args));
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

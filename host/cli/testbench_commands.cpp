@@ -58,14 +58,9 @@ std::unique_ptr<KernelBackend> make_backend(const std::string& target, const Tes
 void refuse_what_check_refuses(const model::SdkSource& source) {
   model::SdkModule module = model::compile_sdk_source(source);
   model::prepare_for_hls(module);
-  const model::ChannelGraph graph = model::check_channels(*module.module, module.program);
-  const std::vector<std::string> unmodelled = model::missing_c_models(module.program);
-  if (!graph.has_errors() && unmodelled.empty()) return;
-  for (const std::string& message : unmodelled) fmt::print(stderr, "error: {}\n", message);
-  std::set<std::string> printed;
-  for (const model::CheckFinding& f : graph.findings)
-    if (f.severity == model::CheckFinding::Severity::error && printed.insert(f.message).second)
-      fmt::print(stderr, "error: {}\n", f.message);
+  const std::vector<std::string> refusals = model::build_refusals(*module.module, module.program);
+  if (refusals.empty()) return;
+  for (const std::string& message : refusals) fmt::print(stderr, "error: {}\n", message);
   fmt::print(stderr, "{}: refused (see `threefold check`)\n", source.file.string());
   exit_with(VerifyStatus::error);
 }

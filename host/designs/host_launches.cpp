@@ -14,6 +14,18 @@ KernelArg buffer_arg(std::vector<int32_t>& data, const char* name) {
   return arg;
 }
 
+KernelArg input_arg(std::vector<int32_t>& data, const char* name) {
+  KernelArg arg = buffer_arg(data, name);
+  arg.direction = KernelArg::Direction::to_device;
+  return arg;
+}
+
+KernelArg output_arg(std::vector<int32_t>& data, const char* name) {
+  KernelArg arg = buffer_arg(data, name);
+  arg.direction = KernelArg::Direction::from_device;
+  return arg;
+}
+
 KernelArg int_arg(int32_t value) {
   KernelArg arg;
   arg.value.resize(sizeof value);

@@ -11,6 +11,10 @@ namespace threefold {
 
 // `data` bound to a __global int* parameter (it must outlive the launch).
 KernelArg buffer_arg(std::vector<int32_t>& data, const char* name);
+// The same for a buffer the kernels only read (an input) or whose contents before the launch do
+// not matter (an output): what a host program copies one way only.
+KernelArg input_arg(std::vector<int32_t>& data, const char* name);
+KernelArg output_arg(std::vector<int32_t>& data, const char* name);
 KernelArg int_arg(int32_t value);
 // A host pipe parameter, by the name its HostStream binds.
 KernelArg pipe_arg(const char* name);

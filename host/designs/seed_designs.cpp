@@ -128,9 +128,9 @@ void simple_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) 
       const bool last = in.packets.last();
       invoke(host, input, output,
              {task("polarityAggregatorOpenCLBlock",
-                   {buffer_arg(input, "buffer"), int_arg(int32_t(events)),
-                    int_arg(in.deadline_us()), buffer_arg(output, "out"), int_arg(int32_t(camera)),
-                    int_arg(first), int_arg(last)})},
+                   {input_arg(input, "buffer"), int_arg(int32_t(events)), int_arg(in.deadline_us()),
+                    output_arg(output, "out"), int_arg(int32_t(camera)), int_arg(first),
+                    int_arg(last)})},
              events, true, camera, in.device_times, run);
     }
   } while (in.packets.next());
@@ -162,13 +162,13 @@ void merged_packets(SeedHost& host, const SeedProgramInput& in, DesignRun& run,
 
 // One invocation per packet.
 void combined_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run) {
-  merged_packets(
-      host, in, run, [&](bool first, bool last, int32_t events, auto& input, auto& output) {
-        return std::vector{
-            task("combinedAggregatorOpenCLBlock",
-                 {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
-                  buffer_arg(output, "out"), int_arg(first), int_arg(last)})};
-      });
+  merged_packets(host, in, run,
+                 [&](bool first, bool last, int32_t events, auto& input, auto& output) {
+                   return std::vector{
+                       task("combinedAggregatorOpenCLBlock",
+                            {input_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+                             output_arg(output, "out"), int_arg(first), int_arg(last)})};
+                 });
 }
 
 // The aggregator and the level producer as two kernels on two queues joined by the channel
@@ -179,9 +179,9 @@ void channels_program(SeedHost& host, const SeedProgramInput& in, DesignRun& run
         const int32_t initialize = first, flush = last;
         return std::vector{
             task("combinedAggregator",
-                 {buffer_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
+                 {input_arg(input, "buffer"), int_arg(events), int_arg(in.deadline_us()),
                   int_arg(initialize), int_arg(flush)}),
-            task("combinedPixelProducer", {buffer_arg(output, "out"), int_arg(initialize)}, 1)};
+            task("combinedPixelProducer", {output_arg(output, "out"), int_arg(initialize)}, 1)};
       });
 }
 

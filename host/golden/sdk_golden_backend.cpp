@@ -39,26 +39,24 @@ struct PreparedLaunch {
 
 class SdkThreadBackend final : public KernelBackend {
  public:
-  SdkThreadBackend(const model::SdkSource& source, bool ir, std::chrono::milliseconds timeout)
-      : native_(
-            model::build_sdk_native(source, ir ? model::SdkBuild::ir : model::SdkBuild::golden)),
-        ir_(ir),
-        timeout_(timeout) {
-    native_.bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
-    native_.bind_checks(tf_rt_bounds_check, tf_rt_division_check);
+  SdkThreadBackend(std::shared_ptr<const model::SdkNative> native,
+                   std::chrono::milliseconds timeout)
+      : native_(std::move(native)), ir_(native_->build == model::SdkBuild::ir), timeout_(timeout) {
+    native_->bind(tf_rt_channel, answer_work_item, tf_rt_barrier);
+    native_->bind_checks(tf_rt_bounds_check, tf_rt_division_check);
     runtime::clear_buffers();
     std::vector<runtime::AccessSite> access_sites;
-    for (const model::SdkAccessSite& s : native_.access_sites)
+    for (const model::SdkAccessSite& s : native_->access_sites)
       access_sites.push_back({s.function, s.parameter, s.location, s.store, s.helper});
     runtime::set_access_sites(std::move(access_sites));
-    for (const model::ChannelInfo& c : native_.program.channels) {
-      auto* base = static_cast<std::byte*>(native_.channel_address(c.name));
+    for (const model::ChannelInfo& c : native_->program.channels) {
+      auto* base = static_cast<std::byte*>(native_->channel_address(c.name));
       for (uint64_t i = 0; i < c.elements(); ++i)
         runtime_.declare_channel(base + i * c.payload_bytes, c.element_name(i),
                                  int(c.payload_bytes));
     }
     std::vector<runtime::Site> sites;
-    for (const model::RuntimeSite& s : native_.sites)
+    for (const model::RuntimeSite& s : native_->sites)
       sites.push_back({s.location, s.operation, s.channel, display_name(s.function)});
     runtime_.set_sites(std::move(sites));
   }
@@ -87,8 +85,8 @@ class SdkThreadBackend final : public KernelBackend {
     for (const KernelArg& arg : launch.args)
       if (arg.kind == KernelArg::Kind::buffer)
         runtime::register_buffer(arg.buffer.data(), arg.buffer.size(), arg.name, arg.element_bytes);
-    const auto entries = native_.entries_of(launch.kernel);
-    const model::KernelInfo* kernel = native_.program.kernel(launch.kernel);
+    const auto entries = native_->entries_of(launch.kernel);
+    const model::KernelInfo* kernel = native_->program.kernel(launch.kernel);
     if (entries.empty() || !kernel) throw std::invalid_argument("no kernel " + launch.kernel);
     launched_.insert(launch.kernel);
     // A single-work-item launch starts every compute unit; golden gives each its id at run time.
@@ -120,7 +118,7 @@ class SdkThreadBackend final : public KernelBackend {
   void barrier() override { phases_.emplace_back(); }
 
   BackendResult wait() override {
-    for (const model::KernelInfo& k : native_.program.kernels)
+    for (const model::KernelInfo& k : native_->program.kernels)
       if (k.autorun) start_autorun(k);
     // The launches between two barriers run together; the host waits for them (the autorun
     // kernels keep waiting on their channels) before the next ones start.
@@ -162,10 +160,10 @@ class SdkThreadBackend final : public KernelBackend {
   void refuse_fills_beyond_depth() const {
     std::vector<UnreadChannel> left;
     for (const runtime::ThreadRuntime::Leftover& l : runtime_.leftovers()) {
-      const std::optional<int> depth = declared_depth(native_.program, l.channel);
+      const std::optional<int> depth = declared_depth(native_->program, l.channel);
       if (!depth) continue;
       std::vector<ChannelEnd> ends;
-      for (const model::RuntimeSite& site : native_.sites)
+      for (const model::RuntimeSite& site : native_->sites)
         if (site.channel == l.channel)
           ends.push_back({display_name(site.function), site.location,
                           site.operation.find("read") != std::string::npos,
@@ -218,11 +216,11 @@ class SdkThreadBackend final : public KernelBackend {
 
   void run(PreparedLaunch& l) {
     std::copy(l.compute_id, l.compute_id + 3, current_compute_unit);
-    auto* entry = native_.object->function<Entry>(l.entry->launch_symbol.c_str());
+    auto* entry = native_->object->function<Entry>(l.entry->launch_symbol.c_str());
     void** args = l.args->pointers();
     if (l.range) {
       runtime::WorkItemOptions options{
-          native_.uses_barriers, 256 * 1024, l.first_group, l.group_stride, {}};
+          native_->uses_barriers, 256 * 1024, l.first_group, l.group_stride, {}};
       if (const model::KernelInfo* k = l.compute_ids_of)
         options.on_group = [k](uint64_t group) {
           set_compute_id(*k, int(group % uint64_t(k->total_compute_units())), current_compute_unit);
@@ -235,8 +233,8 @@ class SdkThreadBackend final : public KernelBackend {
   // Golden runs one autorun thread per compute unit, with its compute id at run time; ir has
   // one copy per compute unit with the id folded in.
   void start_autorun(const model::KernelInfo& kernel) {
-    for (const model::SdkEntry* e : native_.entries_of(kernel.name)) {
-      auto* fn = native_.object->function<Entry>(e->launch_symbol.c_str());
+    for (const model::SdkEntry* e : native_->entries_of(kernel.name)) {
+      auto* fn = native_->object->function<Entry>(e->launch_symbol.c_str());
       const int units = ir_ ? 1 : kernel.total_compute_units();
       for (int unit = 0; unit < units; ++unit) {
         int id[3];
@@ -254,8 +252,8 @@ class SdkThreadBackend final : public KernelBackend {
   }
 
   void* stream_address(const std::string& name, int value_bytes) {
-    for (const model::ChannelInfo& c : native_.program.channels)
-      if (c.io == name) return native_.channel_address(c.name);
+    for (const model::ChannelInfo& c : native_->program.channels)
+      if (c.io == name) return native_->channel_address(c.name);
     auto& token = pipe_tokens_[name];
     if (!token) {
       token = std::make_unique<int64_t>(0);
@@ -266,13 +264,13 @@ class SdkThreadBackend final : public KernelBackend {
   }
 
   int pipe_bytes(const std::string& name) const {
-    for (const model::KernelInfo& k : native_.program.kernels)
+    for (const model::KernelInfo& k : native_->program.kernels)
       for (const model::KernelParam& p : k.params)
         if (p.name == name && p.kind == model::KernelParam::Kind::pipe) return int(p.pointee_bytes);
     return 4;
   }
 
-  model::SdkNative native_;
+  std::shared_ptr<const model::SdkNative> native_;
   bool ir_;
   std::chrono::milliseconds timeout_;
   runtime::ThreadRuntime runtime_;
@@ -286,7 +284,14 @@ class SdkThreadBackend final : public KernelBackend {
 
 std::unique_ptr<KernelBackend> make_sdk_thread_backend(const model::SdkSource& source, bool ir,
                                                        std::chrono::milliseconds timeout) {
-  return std::make_unique<SdkThreadBackend>(source, ir, timeout);
+  return make_sdk_thread_backend(std::make_shared<model::SdkNative>(model::build_sdk_native(
+                                     source, ir ? model::SdkBuild::ir : model::SdkBuild::golden)),
+                                 timeout);
+}
+
+std::unique_ptr<KernelBackend> make_sdk_thread_backend(
+    std::shared_ptr<const model::SdkNative> native, std::chrono::milliseconds timeout) {
+  return std::make_unique<SdkThreadBackend>(std::move(native), timeout);
 }
 
 }  // namespace threefold

@@ -112,7 +112,8 @@ class SdkModelBackend final : public KernelBackend {
         invocations[unit]->first_group = unit;
         invocations[unit]->group_stride = invocations.size();
       }
-    phases_.back()[launch.queue].push_back(std::move(invocations));
+    phases_.back()[launch.queue].push_back({spans_.size(), std::move(invocations)});
+    spans_.emplace_back();
   }
 
   void barrier() override { phases_.emplace_back(); }
@@ -199,12 +200,17 @@ class SdkModelBackend final : public KernelBackend {
     result.clock_mhz = sim.clock_mhz();
     result.kernel_stats = sim.kernel_stats();
     result.channel_stats = sim.channel_stats();
+    result.launch_spans = spans_;
     return result;
   }
 
  private:
   // Per queue, its launches in order, each as its invocations (one per compute unit).
-  using Queues = std::map<int, std::vector<std::vector<std::unique_ptr<Invocation>>>>;
+  struct Launched {
+    size_t span = 0;  // its index in spans_
+    std::vector<std::unique_ptr<Invocation>> invocations;
+  };
+  using Queues = std::map<int, std::vector<Launched>>;
 
   // The queues of one phase (the launches between two barriers) as host threads side by side;
   // the one that drains last starts the next phase, on the cycle its last kernel ended.
@@ -215,11 +221,13 @@ class SdkModelBackend final : public KernelBackend {
     auto remaining = std::make_shared<size_t>(phase.size());
     for (auto& [queue, launches] : phase)
       sim.spawn_host([this, &sim, &launches = launches, remaining, index] {
-        for (auto& invocations : launches) {
-          for (auto& inv : invocations)
+        for (Launched& launched : launches) {
+          spans_[launched.span].start_cycle = sim.now_cycles();
+          for (auto& inv : launched.invocations)
             sim.launch(
                 inv->name, [this, inv = inv.get()] { run(*inv); }, sim.now_cycles());
-          for (auto& inv : invocations) sim.wait_kernel(inv->name);
+          for (auto& inv : launched.invocations) sim.wait_kernel(inv->name);
+          spans_[launched.span].end_cycle = sim.now_cycles();
         }
         if (--*remaining == 0) start_phase(sim, index + 1);
       });
@@ -272,6 +280,7 @@ class SdkModelBackend final : public KernelBackend {
   SdkModelOptions options_;
   std::vector<HostStream> streams_;
   std::vector<Queues> phases_ = std::vector<Queues>(1);  // the launches between barriers
+  std::vector<BackendResult::LaunchSpan> spans_;
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::map<std::string, int> latency_;
 };

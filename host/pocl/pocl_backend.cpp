@@ -153,6 +153,7 @@ class PoclBackend final : public KernelBackend {
   struct Transfer {  // host memory a kernel sees, copied in at launch and back at finish
     std::span<std::byte> host;
     ClBuffer memory;
+    KernelArg::Direction direction = KernelArg::Direction::both;
   };
   struct Stream {
     HostStream stream;
@@ -301,8 +302,9 @@ class PoclBackend final : public KernelBackend {
     for (const Transfer& t : transfers_)
       if (t.host.data() == arg.buffer.data() && t.host.size() == arg.buffer.size())
         return t.memory.get();
-    transfers_.push_back({arg.buffer, device_.make_buffer(arg.buffer.size())});
-    copy(transfers_.back().memory.get(), arg.buffer.data(), arg.buffer.size(), q);
+    transfers_.push_back({arg.buffer, device_.make_buffer(arg.buffer.size()), arg.direction});
+    if (arg.direction != KernelArg::Direction::from_device)
+      copy(transfers_.back().memory.get(), arg.buffer.data(), arg.buffer.size(), q);
     return transfers_.back().memory.get();
   }
   Stream& stream(const std::string& name) {
@@ -393,7 +395,9 @@ class PoclBackend final : public KernelBackend {
     run_ends(false);
     for (const auto& [index, q] : queues_) cl_check(clFlush(q.get()), "clFlush");
     for (const auto& [index, q] : queues_) cl_check(clFinish(q.get()), "clFinish");
-    for (const Transfer& t : transfers_) copy(t.host.data(), t.memory.get(), t.host.size());
+    for (const Transfer& t : transfers_)
+      if (t.direction != KernelArg::Direction::to_device)
+        copy(t.host.data(), t.memory.get(), t.host.size());
     transfers_.clear();
     for (const auto& name : used) collect_drained(streams_.at(name));
   }

@@ -11,6 +11,7 @@
 
 #include "frontend/channel_lowering.hpp"
 #include "frontend/debug_location.hpp"
+#include "frontend/sdk_frontend.hpp"
 #include "frontend/sdk_program.hpp"
 
 namespace threefold::model {
@@ -152,6 +153,15 @@ ChannelGraph check_channels(const llvm::Module& module, const SdkProgram& progra
                     "waits for another)",
                     fmt::join(loop, " -> ")));
   return graph;
+}
+
+std::vector<std::string> build_refusals(const llvm::Module& module, const SdkProgram& program) {
+  std::vector<std::string> refusals = missing_c_models(program);
+  std::set<std::string> seen(refusals.begin(), refusals.end());
+  for (const CheckFinding& f : check_channels(module, program).findings)
+    if (f.severity == CheckFinding::Severity::error && seen.insert(f.message).second)
+      refusals.push_back(f.message);
+  return refusals;
 }
 
 }  // namespace threefold::model

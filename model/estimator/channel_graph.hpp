@@ -40,6 +40,11 @@ struct ChannelGraph {
 
 ChannelGraph check_channels(const llvm::Module& module, const SdkProgram& program);
 
+// What aoc refuses to build, as `threefold check` reports it: HDL library functions without a C
+// model and the channel rules' errors, one message each (empty: it builds). `module` is after
+// prepare_for_hls.
+std::vector<std::string> build_refusals(const llvm::Module& module, const SdkProgram& program);
+
 // "consumer.cu2" -> "consumer[2]": how reports name a compute unit.
 std::string display_kernel_name(const std::string& ir_name);
 

@@ -29,6 +29,7 @@
 
 #include "frontend/channel_lowering.hpp"
 #include "frontend/sdk_prelude.hpp"
+#include "frontend/single_work_item.hpp"
 #include "support/text_file.hpp"
 
 namespace threefold::model {
@@ -681,6 +682,7 @@ SdkModule compile_sdk_source(const SdkSource& given) {
   result.warnings = attempt.diagnostics;
   result.rewritten_files = std::move(replaced);
   lower_channel_calls(*result.module, result.program);
+  infer_single_work_items(*result.module, result.program);
   return result;
 }
 

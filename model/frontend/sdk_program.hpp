@@ -40,9 +40,14 @@ struct KernelInfo {
   std::optional<uint64_t> max_work_group_size;
   int simd_work_items = 1;  // num_simd_work_items
   std::vector<KernelParam> params;
+  // Calls get_global_id() or another work-item function, or barrier() (from the IR).
+  bool uses_work_item_functions = true;
   int total_compute_units() const { return compute_units[0] * compute_units[1] * compute_units[2]; }
-  // Single-work-item: `task`, max_global_work_dim(0) or autorun (which implies it).
-  bool single_work_item() const { return task || autorun || max_global_work_dim == 0; }
+  // Single-work-item: `task`, max_global_work_dim(0), autorun (which implies it), or no
+  // work-item function called (aoc's inference, frontend/single_work_item.hpp).
+  bool single_work_item() const {
+    return task || autorun || max_global_work_dim == 0 || !uses_work_item_functions;
+  }
 };
 
 struct ChannelInfo {

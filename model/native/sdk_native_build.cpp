@@ -13,9 +13,11 @@
 #include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/raw_ostream.h>
 
+#include <cstring>
 #include <set>
 #include <stdexcept>
 
+#include "estimator/cost_model.hpp"
 #include "estimator/design_estimate.hpp"
 #include "frontend/debug_location.hpp"
 #include "frontend/kernel_ir.hpp"
@@ -263,6 +265,11 @@ void* SdkNative::channel_address(const std::string& channel) const {
   return object->symbol((channel_prefix + channel).c_str());
 }
 
+void SdkNative::reset_kernel_memories() const {
+  for (const KernelMemory& m : kernel_memories)
+    std::memset(object->symbol(m.symbol.c_str()), 0, m.bytes);
+}
+
 void SdkNative::bind_checks(BoundsCheckFn bounds, DivisionCheckFn division) const {
   object->function<void(BoundsCheckFn)>("tf_sdk_bind_bounds_check")(bounds);
   object->function<void(DivisionCheckFn)>("tf_sdk_bind_division_check")(division);
@@ -279,6 +286,9 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   SdkNative native;
   native.build = build;
   native.program = m.program;
+  mark_kernel_memories(
+      module, m.program,
+      CostModel::load(model_data_dir() / "stratixv_costs.json").private_array_register_limit_bytes);
   if (build != SdkBuild::golden) prepare_for_hls(m);
 
   std::optional<DesignEstimate> estimate;
@@ -308,6 +318,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
     }
     native.entries.push_back(entry);
   }
+  native.kernel_memories = make_kernel_memories_persistent(module);
   if (build == SdkBuild::golden) run_pass_pipeline(module, "mem2reg");  // parameters out of allocas
   native.access_sites = add_bounds_checks(module);
   add_division_checks(module, native.access_sites);
@@ -330,6 +341,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   native.object = SharedObject::load_or_build("sdk", key, [&](const std::filesystem::path& stem) {
     compile_to_shared_object(module, stem, {shim});
   });
+  native.reset_kernel_memories();
   return native;
 }
 

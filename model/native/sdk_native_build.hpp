@@ -23,6 +23,7 @@
 #include "frontend/channel_lowering.hpp"
 #include "frontend/sdk_frontend.hpp"
 #include "native/instrument.hpp"
+#include "native/kernel_memories.hpp"
 #include "support/shared_object.hpp"
 
 namespace threefold::model {
@@ -53,8 +54,9 @@ struct SdkNative {
   SdkBuild build = SdkBuild::golden;
   std::vector<RuntimeSite> sites;
   std::vector<SdkEntry> entries;
-  bool uses_barriers = false;               // some kernel calls barrier()
-  std::vector<SdkAccessSite> access_sites;  // what tf_sdk_bounds_check's site indexes
+  bool uses_barriers = false;                 // some kernel calls barrier()
+  std::vector<SdkAccessSite> access_sites;    // what tf_sdk_bounds_check's site indexes
+  std::vector<KernelMemory> kernel_memories;  // private arrays kept between invocations
   // The kernel's entries (golden: one; ir and timed: one per compute unit).
   std::vector<const SdkEntry*> entries_of(const std::string& kernel) const;
   // The address of a program-scope channel (its first element).
@@ -67,6 +69,9 @@ struct SdkNative {
   using BoundsCheckFn = void (*)(const void*, const void*, uint64_t, int);
   using DivisionCheckFn = void (*)(long, long, int, int, int);
   void bind_checks(BoundsCheckFn bounds, DivisionCheckFn division) const;
+  // Zeroes the kernel memories: a run that must not see an earlier run's contents (each
+  // build_sdk_native starts with them zeroed; a host program's runs keep them, as a board does).
+  void reset_kernel_memories() const;
 };
 
 // tf_sdk_work_item's query for get_compute_id (the others are runtime::WorkItemQuery's).

@@ -36,6 +36,14 @@
 // with whatever frames they hold, and no destructor of an object on them runs. That is fine for
 // the kernels this serves (C code), and for the std::function, which the fibers only reference.
 namespace threefold::runtime {
+
+uint64_t default_local_size(uint64_t global_size) {
+  if (global_size <= 256) return global_size;
+  for (uint64_t local = 64; local > 1; local /= 2)
+    if (global_size % local == 0) return local;
+  return 1;
+}
+
 namespace {
 
 struct FiberRun;

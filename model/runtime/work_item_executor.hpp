@@ -60,6 +60,10 @@ struct NdRange {
   uint64_t work_group_items() const;
 };
 
+// The local size of a dimension when the host gives none: the whole range as one work-group up
+// to 256 work-items, else the largest power of two up to 64 that divides it.
+uint64_t default_local_size(uint64_t global_size);
+
 // A barrier that not every work-item of the group reached (one returned while others wait), or
 // a work-group too large for the fibers' stacks.
 class WorkItemError : public std::runtime_error {

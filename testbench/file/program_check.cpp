@@ -3,6 +3,7 @@
 // takes, NDRange sizes suit the kernel, and every binding names something the program has.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -217,9 +218,16 @@ void check_arg(const Testbench& tb, const KernelInfo& k, const KernelParam& p, c
 
 void check_sizes(const LaunchSpec& launch, const KernelInfo& k) {
   if (k.single_work_item()) {
-    if (!launch.global_size.empty())
+    // An NDRange of one work-item is how clEnqueueNDRangeKernel launches one.
+    const auto one = [](const std::vector<uint64_t>& sizes) {
+      return std::all_of(sizes.begin(), sizes.end(), [](uint64_t s) { return s == 1; });
+    };
+    if (!one(launch.global_size) || !one(launch.local_size))
       fail(launch.global_place,
-           fmt::format("kernel {} is a single-work-item kernel; omit global and local", k.name));
+           fmt::format("kernel {} is a single-work-item kernel{}; omit global and local (or give "
+                       "an NDRange of one work-item)",
+                       k.name,
+                       k.uses_work_item_functions ? "" : " (it calls no work-item function)"));
     return;
   }
   if (launch.global_size.empty())

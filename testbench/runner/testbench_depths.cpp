@@ -26,6 +26,7 @@ TestbenchDepths search_testbench_depths(
     if (on_trial) on_trial(depths);
     std::map<std::string, int> all = result.declared;
     for (const auto& [name, depth] : depths) all[name] = depth;
+    native->reset_kernel_memories();  // every trial is the program's first run
     auto backend = make_sdk_model_backend(native, {0, all});
     try {
       return run_testbench(testbench, program, *backend, "model").result.cycles;

@@ -25,15 +25,7 @@ const model::KernelParam* pipe_param(const model::SdkProgram& program, const std
   return nullptr;
 }
 
-// The local size when the file gives none: reqd_work_group_size, else the whole range as one
-// work-group up to 256 work-items, else the largest power of two up to 64 that divides it.
-uint64_t default_local(uint64_t global) {
-  if (global <= 256) return global;
-  for (uint64_t local = 64; local > 1; local /= 2)
-    if (global % local == 0) return local;
-  return 1;
-}
-
+// The local size when the file gives none: reqd_work_group_size, else the runtime's default.
 runtime::NdRange range_of(const LaunchSpec& launch, const model::KernelInfo& kernel) {
   runtime::NdRange range;
   range.dimensions = unsigned(launch.global_size.size());
@@ -44,7 +36,7 @@ runtime::NdRange range_of(const LaunchSpec& launch, const model::KernelInfo& ker
     else if (kernel.reqd_work_group_size && d < kernel.reqd_work_group_size->size())
       range.local_size[d] = (*kernel.reqd_work_group_size)[d];
     else
-      range.local_size[d] = default_local(launch.global_size[d]);
+      range.local_size[d] = runtime::default_local_size(launch.global_size[d]);
   }
   return range;
 }
@@ -103,7 +95,8 @@ TestbenchRun run_testbench(Testbench& testbench, const model::SdkProgram& progra
     KernelLaunch launch;
     launch.kernel = spec.kernel;
     launch.queue = spec.queue;
-    if (!spec.global_size.empty()) launch.range = range_of(spec, *kernel);
+    if (!spec.global_size.empty() && !kernel->single_work_item())
+      launch.range = range_of(spec, *kernel);
     for (size_t i = 0; i < spec.args.size(); ++i) {
       const ArgValue& value = spec.args[i];
       const model::KernelParam& param = kernel->params.at(i);

@@ -5,7 +5,7 @@ set(layers
   "support=0" "io=1" "stereo=2" "sim=2" "render=3" "frontend=3" "estimator=4" "native=5"
   "runtime=5" "report=5"
   "cycle=6" "backends=7" "golden=7" "pocl=7" "model_ir=7" "model_cycle=7"
-  "designs=8" "file=8" "runner=8" "sweep=8" "cli=9" "cosim=9")
+  "designs=8" "file=8" "runner=8" "sweep=8" "platform=8" "cli=9" "cosim=9")
 foreach(entry ${layers})
   string(REPLACE "=" ";" pair "${entry}")
   list(GET pair 0 folder)

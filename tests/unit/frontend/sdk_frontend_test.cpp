@@ -231,5 +231,20 @@ TEST(SdkFrontend, PricesPrivateArraysOverSixtyFourBytesAsMemories) {
   EXPECT_NE(loop->ii_reason.find("through memory history"), std::string::npos) << loop->ii_reason;
 }
 
+// aoc builds a kernel that calls no work-item function as a single work-item kernel, attribute
+// or not; one that calls get_global_id() through a helper is an NDRange kernel.
+TEST(SdkFrontend, InfersSingleWorkItemKernelsAsAocDoes) {
+  const SdkModule m = compile("kernel_memory.cl");
+  const KernelInfo* histogram = m.program.kernel("running_histogram");
+  ASSERT_NE(histogram, nullptr);
+  EXPECT_FALSE(histogram->task);
+  EXPECT_FALSE(histogram->uses_work_item_functions);
+  EXPECT_TRUE(histogram->single_work_item());
+  const KernelInfo* indexed = m.program.kernel("indexed");
+  ASSERT_NE(indexed, nullptr);
+  EXPECT_TRUE(indexed->uses_work_item_functions);
+  EXPECT_FALSE(indexed->single_work_item());
+}
+
 }  // namespace
 }  // namespace threefold::model

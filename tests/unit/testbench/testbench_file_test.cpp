@@ -973,7 +973,10 @@ host_pipes:
 TEST(CheckAgainstProgram, NDRangeSizes) {
   EXPECT_EQ(check_error("  - {kernel: consumer, args: [out, 1, {local: 4}], global: [64]}\n"),
             "tb.yaml:9: launches[0].global: kernel consumer is a single-work-item kernel; omit "
-            "global and local");
+            "global and local (or give an NDRange of one work-item)");
+  // An NDRange of one work-item is a single-work-item launch (clEnqueueNDRangeKernel's 1x1x1).
+  EXPECT_EQ(check_error("  - {kernel: consumer, args: [out, 1, {local: 4}], global: [1]}\n"),
+            "<no error>");
   EXPECT_EQ(check_error("  - {kernel: producer, args: [input, 1]}\n"),
             "tb.yaml:9: launches[0]: kernel producer is an NDRange kernel; give its global size "
             "(global: [N])");

@@ -1,0 +1,118 @@
+#pragma once
+// What runs a host program's commands on one threefold device: the golden build (kernels as
+// threads, the reference) or the cycle model of a board (timed). Commands run lazily: a kernel
+// runs when the host needs a result (clFinish, a blocking transfer or map, clWaitForEvents, an
+// event's status), together with every kernel enqueued on any queue by then, so kernels that
+// talk over channels run side by side whatever the order they were enqueued in. Transfers and
+// fills run as soon as every command before them on their queue has ended.
+//
+// The model device keeps the board's time: a transfer takes the board profile's PCIe latency
+// plus its bytes at the PCIe bandwidth, a run of kernels its modelled cycles at the estimated
+// fmax after one kernel-launch overhead; commands are placed one after another on the device's
+// timeline (transfers do not overlap kernels), and events' profiling times are that timeline's.
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "backends/kernel_backend.hpp"
+#include "cycle/board_profile.hpp"
+#include "cycle/cycle_sim.hpp"
+#include "frontend/sdk_frontend.hpp"
+#include "platform/opencl_api.hpp"
+
+namespace threefold::model {
+struct SdkNative;
+}
+
+namespace threefold::platform {
+
+enum class DeviceKind { golden, model };
+
+// A program built for the platform's devices: the front end's description of its kernels, and
+// each device's native build, made on first use and shared by every run.
+class BuiltProgram {
+ public:
+  BuiltProgram(model::SdkSource source, model::SdkProgram program);
+  const model::SdkSource& source() const { return source_; }
+  const model::SdkProgram& program() const { return program_; }
+  std::shared_ptr<const model::SdkNative> native(DeviceKind kind);
+
+ private:
+  model::SdkSource source_;
+  model::SdkProgram program_;
+  std::mutex mutex_;
+  std::map<DeviceKind, std::shared_ptr<const model::SdkNative>> natives_;
+};
+
+// One command of a queue. Its event is completed (and timed) when it has run.
+struct Command {
+  cl_event event = nullptr;
+  std::vector<cl_event> waits;  // retained until the command has run
+  // A kernel launch (with the program it belongs to) or host work on buffers.
+  std::shared_ptr<BuiltProgram> program;
+  std::optional<KernelLaunch> launch;
+  std::function<void()> host_action;
+  uint64_t bytes_to_device = 0, bytes_from_device = 0;  // what the host action moves over PCIe
+  std::vector<cl_mem> retained;                         // held (hold_mem) until it has run
+  bool barrier = false;  // clEnqueueBarrier: the queue's later commands wait for every earlier one
+};
+
+class DeviceSession {
+ public:
+  DeviceSession(DeviceKind kind, std::string context_name);
+  ~DeviceSession();  // runs what is left, then prints the report (the model device)
+
+  // Runs the command at once when nothing before it is pending, else keeps it for later.
+  void submit(int queue, Command command);
+  // Runs commands until `done()` holds (clFinish: the queue's events have completed; a
+  // blocking call: its own). When nothing that can run is left before that, the program has
+  // deadlocked: with `must` it ends with the report, else this returns false (an event's
+  // status asked while it waits for a user event).
+  bool run_until(const std::function<bool()>& done, bool must = true);
+  void run_pending();  // every pending command of every queue
+  // A fresh queue number (each out-of-order command gets one: it waits only for its wait list).
+  int new_queue() { return next_queue_++; }
+  DeviceKind kind() const { return kind_; }
+  void finish_report();  // once: prints (and writes $THREEFOLD_REPORT) what the device did
+
+ private:
+  bool ready(const Command& command) const;
+  bool step();  // runs what can run now; false if nothing could
+  void run_host_command(Command& command);
+  // Runs, as one run of a build, the leading kernels of every queue that can start now.
+  bool run_kernel_batch();
+  void complete(Command& command, uint64_t start_ns, uint64_t end_ns);
+  uint64_t wall_ns() const;
+  [[noreturn]] void end_program(const std::string& what, const std::string& report, int status);
+
+  DeviceKind kind_;
+  std::string context_name_;
+  std::map<int, std::deque<Command>> pending_;
+  int next_queue_ = 1 << 20;
+  bool reported_ = false;
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
+
+  // The model device's board and timeline.
+  model::BoardProfile board_;
+  double device_ns_ = 0;
+  double clock_mhz_ = 0;
+  // What the report says.
+  uint64_t kernel_runs_ = 0, kernel_launches_ = 0, transfers_ = 0;
+  uint64_t bytes_to_device_ = 0, bytes_from_device_ = 0;
+  double kernel_ns_ = 0, transfer_ns_ = 0, launch_overhead_ns_ = 0;
+  uint64_t kernel_cycles_ = 0;
+  std::map<std::string, model::KernelStats> kernel_stats_;
+  std::map<std::string, model::ChannelStats> channel_stats_;
+  std::vector<std::string> warnings_;
+};
+
+// The golden device's time limit for one run of kernels ($THREEFOLD_TIMEOUT_S, default 600 s).
+std::chrono::milliseconds golden_timeout();
+
+}  // namespace threefold::platform

@@ -1,0 +1,52 @@
+# cmake -DHOST=EXE -DAOCX=FILE -DICD=DIR -DREPORT=FILE -DBOARD=board.json -P check_profiling.cmake
+# Runs the vector_ops host program on the model device with --timing: the kernels' profiled
+# times (CL_PROFILING_COMMAND_START to END) must add up to the modelled kernel time of the
+# device's report, and the write's to the board profile's PCIe latency plus its bytes at the
+# PCIe bandwidth.
+file(REMOVE ${REPORT})
+execute_process(COMMAND env OCL_ICD_VENDORS=${ICD} THREEFOLD_DEVICES=model THREEFOLD_QUIET=1
+                        THREEFOLD_REPORT=${REPORT} ${HOST} --aocx ${AOCX} --timing --size 4096
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "host program failed (${status}):\n${out}\n${err}")
+endif()
+message(STATUS "${out}")
+set(kernels_us 0)
+foreach(kernel scale_add prefix_sum block_sum write)
+  string(REGEX MATCH "time ${kernel}_us ([0-9.]+)" line "${out}")
+  if(NOT line)
+    message(FATAL_ERROR "no 'time ${kernel}_us' in the output")
+  endif()
+  set(${kernel}_us ${CMAKE_MATCH_1})
+endforeach()
+file(READ ${REPORT} report)
+string(JSON kernel_us GET "${report}" kernel_us)
+file(READ ${BOARD} board)
+string(JSON latency_us GET "${board}" figures pcie_latency_us value)
+string(JSON bandwidth GET "${board}" figures pcie_bandwidth_gbytes_per_s value)
+# In ns (printed times have 3 decimals; cmake's math is integer-only): "12.5" -> 12500.
+function(to_ns text out)
+  if(NOT text MATCHES "^([0-9]+)(\\.([0-9]*))?")
+    message(FATAL_ERROR "not a time: ${text}")
+  endif()
+  set(fraction "${CMAKE_MATCH_3}000")
+  string(SUBSTRING "${fraction}" 0 3 fraction)
+  math(EXPR ns "${CMAKE_MATCH_1} * 1000 + 1${fraction} - 1000")
+  set(${out} ${ns} PARENT_SCOPE)
+endfunction()
+foreach(name scale_add prefix_sum block_sum write kernel)
+  to_ns("${${name}_us}" ${name}_ns)
+endforeach()
+math(EXPR sum_ns "${scale_add_ns} + ${prefix_sum_ns} + ${block_sum_ns}")
+math(EXPR diff "${sum_ns} - ${kernel_ns}")
+if(diff GREATER 3 OR diff LESS -3)
+  message(FATAL_ERROR "kernels' profiled times add up to ${sum_ns} ns, the report's kernel time is ${kernel_ns} ns")
+endif()
+# 4096 ints written: latency + 16384 bytes at the bandwidth (1 GB/s = 1 byte per ns).
+string(REGEX REPLACE "\\..*" "" bandwidth_int "${bandwidth}")
+math(EXPR expected_write_ns "${latency_us} * 1000 + 16384 / ${bandwidth_int}")
+math(EXPR diff "${write_ns} - ${expected_write_ns}")
+if(diff GREATER 2 OR diff LESS -2)
+  message(FATAL_ERROR "the write's profiled time is ${write_ns} ns, the board profile gives ${expected_write_ns} ns")
+endif()
+message(STATUS "kernels ${sum_ns} ns = report ${kernel_ns} ns; write ${write_ns} ns = ${expected_write_ns} ns")
