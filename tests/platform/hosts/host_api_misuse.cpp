@@ -15,14 +15,11 @@ static void expect(const char* what, cl_int got, cl_int want) {
 
 int main(int argc, char** argv) {
   const HostOptions options = parse_host_options(argc, argv);
-  cl_platform_id platform = find_platform(options.platform);
-  cl_device_id device = nullptr;
-  CHECK(clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 1, &device, nullptr));
+  const HostDevice d = open_device(options.platform, CL_DEVICE_TYPE_ALL);
+  cl_device_id device = d.device;
+  cl_context context = d.context;
   cl_int status = CL_SUCCESS;
-  cl_context context = clCreateContext(nullptr, 1, &device, nullptr, nullptr, &status);
-  CHECK(status);
-  cl_command_queue queue = clCreateCommandQueue(context, device, 0, &status);
-  CHECK(status);
+  cl_command_queue queue = make_queue(d, 0);
   cl_program program = build_program(context, device, options);
   cl_kernel kernel = clCreateKernel(program, "scale_add", &status);
   CHECK(status);

@@ -6,18 +6,12 @@
 
 int main(int argc, char** argv) {
   const HostOptions options = parse_host_options(argc, argv);
-  cl_platform_id platform = find_platform(options.platform);
-  cl_device_id device = nullptr;
-  CHECK(clGetDeviceIDs(platform, CL_DEVICE_TYPE_ACCELERATOR, 1, &device, nullptr));
+  const HostDevice d = open_device(options.platform, CL_DEVICE_TYPE_ACCELERATOR);
+  cl_device_id device = d.device;
+  cl_context context = d.context;
   cl_int status = CL_SUCCESS;
-  cl_context context = clCreateContext(nullptr, 1, &device, nullptr, nullptr, &status);
-  CHECK(status);
-  cl_command_queue producer_queue =
-      clCreateCommandQueue(context, device, CL_QUEUE_PROFILING_ENABLE, &status);
-  CHECK(status);
-  cl_command_queue consumer_queue =
-      clCreateCommandQueue(context, device, CL_QUEUE_PROFILING_ENABLE, &status);
-  CHECK(status);
+  cl_command_queue producer_queue = make_queue(d, CL_QUEUE_PROFILING_ENABLE);
+  cl_command_queue consumer_queue = make_queue(d, CL_QUEUE_PROFILING_ENABLE);
   cl_program program = build_program(context, device, options);
   cl_kernel producer = clCreateKernel(program, "producer", &status);
   CHECK(status);

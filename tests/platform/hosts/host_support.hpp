@@ -78,6 +78,28 @@ inline cl_platform_id find_platform(const std::string& name_part) {
   std::exit(1);
 }
 
+// The first device of `type` on the platform named like `name_part`, and a context for it.
+struct HostDevice {
+  cl_device_id device = nullptr;
+  cl_context context = nullptr;
+};
+
+inline HostDevice open_device(const std::string& name_part, cl_device_type type) {
+  HostDevice d;
+  CHECK(clGetDeviceIDs(find_platform(name_part), type, 1, &d.device, nullptr));
+  cl_int status = CL_SUCCESS;
+  d.context = clCreateContext(nullptr, 1, &d.device, nullptr, nullptr, &status);
+  CHECK(status);
+  return d;
+}
+
+inline cl_command_queue make_queue(const HostDevice& d, cl_command_queue_properties properties) {
+  cl_int status = CL_SUCCESS;
+  cl_command_queue queue = clCreateCommandQueue(d.context, d.device, properties, &status);
+  CHECK(status);
+  return queue;
+}
+
 inline std::vector<unsigned char> load_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
