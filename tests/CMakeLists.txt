@@ -478,7 +478,7 @@ threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
 
 # ---- the threefold OpenCL platform (issue 15): unmodified host programs, .aocx from aoc -------
 # The host programs link only the ICD loader; the loader finds threefold through OCL_ICD_VENDORS.
-foreach(host vector_ops channel_pipeline api_misuse)
+foreach(host vector_ops channel_pipeline api_misuse events)
   add_executable(platform_host_${host} platform/hosts/host_${host}.cpp)
   target_link_libraries(platform_host_${host} PRIVATE OpenCL::OpenCL)
   add_dependencies(platform_host_${host} threefold_opencl)
@@ -509,6 +509,8 @@ platform_host_test(channel_pipeline_deadlock status=4 channel_pipeline channel_p
                    --forget-producer)
 platform_host_test(api_misuse_threefold golden-model api_misuse vector_ops --threefold)
 platform_host_test(api_misuse_out_of_bounds status=1 api_misuse vector_ops --out-of-bounds)
+platform_host_test(events_golden_model golden-model events vector_ops)
+platform_host_test(events_teardown_golden_model golden-model events vector_ops --teardown)
 add_test(NAME platform/api_misuse_pocl
          COMMAND env OCL_ICD_VENDORS=/etc/OpenCL/vendors $<TARGET_FILE:platform_host_api_misuse>
                  --source ${CMAKE_CURRENT_SOURCE_DIR}/platform/kernels/vector_ops.cl

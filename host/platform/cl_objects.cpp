@@ -65,9 +65,9 @@ void retain_context(cl_context c) { ++c->count.references; }
 
 void release_context(cl_context c) {
   if (--c->count.references > 0) return;
-  for (auto& [device, session] : c->sessions) session->finish_report();
-  c->sessions.clear();
   c->count.alive = false;
+  // The sessions stay (a release can come from inside one of their steps); each reports once.
+  for (auto& [device, session] : c->sessions) session->finish_report();
 }
 
 namespace {

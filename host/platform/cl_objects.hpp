@@ -48,7 +48,8 @@ struct _cl_command_queue {
   cl_device_id device = nullptr;
   cl_command_queue_properties properties = 0;
   int queue_index = 0;  // the session's queue (an out-of-order queue: a fresh one per command)
-  std::vector<cl_event> issued;  // its commands' events (a barrier on it waits for these)
+  std::vector<cl_event> issued;     // its commands' events (a barrier on it waits for these)
+  cl_event last_barrier = nullptr;  // out of order: every later command waits for it
   bool out_of_order() const { return properties & CL_QUEUE_OUT_OF_ORDER_EXEC_MODE_ENABLE; }
   bool profiling() const { return properties & CL_QUEUE_PROFILING_ENABLE; }
 };
@@ -59,8 +60,11 @@ struct _cl_mem {
   cl_context context = nullptr;
   cl_mem_flags flags = 0;
   size_t size_bytes = 0;
-  void* host_ptr = nullptr;            // CL_MEM_USE_HOST_PTR's memory (the storage then)
-  std::unique_ptr<std::byte[]> owned;  // otherwise the storage
+  void* host_ptr = nullptr;  // CL_MEM_USE_HOST_PTR's memory (the storage then)
+  struct AlignedDelete {
+    void operator()(std::byte* p) const { ::operator delete[](p, std::align_val_t(64)); }
+  };
+  std::unique_ptr<std::byte[], AlignedDelete> owned;  // otherwise the storage
   std::byte* storage = nullptr;
   cl_uint holds = 0;  // commands not run yet that use it: its memory lives until they have
   cl_uint map_count = 0;
@@ -105,11 +109,7 @@ struct _cl_event {
   // CL_PROFILING_COMMAND_QUEUED, SUBMIT, START, END, COMPLETE in ns: modelled device time on the
   // model device, the wall clock on the golden one.
   cl_ulong queued_ns = 0, submit_ns = 0, start_ns = 0, end_ns = 0;
-  struct Callback {
-    cl_int on_status;
-    void(CL_CALLBACK* notify)(cl_event, cl_int, void*);
-    void* user_data;
-  };
+  using Callback = threefold::platform::EventCallback;
   std::vector<Callback> callbacks;
 };
 

@@ -15,7 +15,8 @@ namespace {
 // Contexts the host never released get their report at exit.
 void report_at_exit() {
   std::lock_guard lock(api_mutex());
-  for (cl_context c : live_contexts())
+  const std::vector<cl_context> contexts = live_contexts();  // a report may release one
+  for (cl_context c : contexts)
     for (auto& [device, session] : c->sessions) session->finish_report();
 }
 
@@ -79,6 +80,10 @@ cl_context CL_API_CALL create_context_from_type(const cl_context_properties* pro
   if (!notify && user_data) return with_error<cl_context>(errcode_ret, CL_INVALID_VALUE, nullptr);
   if (cl_int e = check_properties(properties); e != CL_SUCCESS)
     return with_error<cl_context>(errcode_ret, e, nullptr);
+  const cl_device_type known = CL_DEVICE_TYPE_DEFAULT | CL_DEVICE_TYPE_CPU | CL_DEVICE_TYPE_GPU |
+                               CL_DEVICE_TYPE_ACCELERATOR | CL_DEVICE_TYPE_CUSTOM;
+  if (type == 0 || (type != CL_DEVICE_TYPE_ALL && (type & ~known)))
+    return with_error<cl_context>(errcode_ret, CL_INVALID_DEVICE_TYPE, nullptr);
   std::vector<cl_device_id> devices;
   if (type & (CL_DEVICE_TYPE_ACCELERATOR | CL_DEVICE_TYPE_DEFAULT) || type == CL_DEVICE_TYPE_ALL)
     devices = the_devices();

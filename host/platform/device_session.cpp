@@ -67,16 +67,34 @@ bool DeviceSession::ready(const Command& command) const {
   return true;
 }
 
+bool DeviceSession::failed(const Command& command) const {
+  for (cl_event e : command.waits)
+    if (e->status < 0) return true;
+  return false;
+}
+
+void DeviceSession::fail(Command& command) {
+  // A wait list with a failed event: the command does not run and fails too (OpenCL 1.2, 5.9).
+  const uint64_t now = kind_ == DeviceKind::model ? uint64_t(device_ns_) : wall_ns();
+  complete(command, now, now, CL_EXEC_STATUS_ERROR_FOR_EVENTS_IN_WAIT_LIST);
+}
+
 void DeviceSession::submit(int queue, Command command) {
   command.event->queued_ns = command.event->submit_ns =
       kind_ == DeviceKind::model ? uint64_t(device_ns_) : wall_ns();
   command.event->status = CL_SUBMITTED;
-  std::deque<Command>& commands = pending_[queue];
-  if (commands.empty() && !command.launch && ready(command)) {
-    run_host_command(command);
+  const bool idle = pending_.find(queue) == pending_.end() || pending_[queue].empty();
+  if (idle && !command.launch && (ready(command) || failed(command))) {
+    busy_ = true;
+    if (failed(command))
+      fail(command);
+    else
+      run_host_command(command);
+    busy_ = false;
+    settle();
     return;
   }
-  commands.push_back(std::move(command));
+  pending_[queue].push_back(std::move(command));
 }
 
 void DeviceSession::run_host_command(Command& command) {
@@ -108,29 +126,47 @@ void DeviceSession::run_host_command(Command& command) {
   complete(command, uint64_t(start), uint64_t(device_ns_));
 }
 
-void DeviceSession::complete(Command& command, uint64_t start_ns, uint64_t end_ns) {
+void DeviceSession::complete(Command& command, uint64_t start_ns, uint64_t end_ns, cl_int status) {
   cl_event event = command.event;
   event->start_ns = start_ns;
   event->end_ns = end_ns;
   if (event->submit_ns > start_ns) event->queued_ns = event->submit_ns = start_ns;
-  event->status = CL_COMPLETE;
-  for (cl_event e : command.waits) release_event(e);
+  event->status = status;
   for (cl_mem m : command.retained) drop_mem(m);
-  command.waits.clear();
   command.retained.clear();
-  // Callbacks for CL_SUBMITTED, CL_RUNNING and CL_COMPLETE, in that order, as the status passes.
-  std::vector<_cl_event::Callback> callbacks;
-  callbacks.swap(event->callbacks);
-  for (const auto& c : callbacks) c.notify(event, c.on_status, c.user_data);
-  release_event(event);  // the command's own reference
+  // Releases and callbacks wait until the session is consistent again (settle): a callback may
+  // call into the platform, and a release may end the context.
+  for (cl_event e : command.waits) released_.push_back(e);
+  command.waits.clear();
+  for (const auto& c : event->callbacks) notifications_.push_back({event, c});
+  event->callbacks.clear();
+  released_.push_back(event);  // the command's own reference
+}
+
+void DeviceSession::settle() {
+  while (!busy_ && (!notifications_.empty() || !released_.empty())) {
+    std::vector<std::pair<cl_event, EventCallback>> notifications;
+    notifications.swap(notifications_);
+    for (const auto& [event, c] : notifications)
+      c.notify(event, event->status < 0 ? event->status : c.on_status, c.user_data);
+    std::vector<cl_event> released;
+    released.swap(released_);
+    for (cl_event e : released) release_event(e);
+  }
+  if (!busy_ && report_wanted_) {
+    report_wanted_ = false;
+    finish_report();
+  }
 }
 
 bool DeviceSession::run_kernel_batch() {
-  // The leading kernels of each queue whose wait lists have completed, all of one program.
+  // The leading kernels of each queue whose wait lists have completed, all of one program,
+  // taken off their queues (in order) before they run.
   std::shared_ptr<BuiltProgram> program;
-  std::vector<std::pair<int, Command*>> batch;
+  std::vector<std::pair<int, Command>> batch;
   for (auto& [queue, commands] : pending_) {
     std::set<cl_event> earlier;  // this queue's kernels already in the batch (run before, in order)
+    size_t taken = 0;
     for (Command& c : commands) {
       if (!c.launch) break;
       const bool waits_done = std::all_of(c.waits.begin(), c.waits.end(), [&](cl_event e) {
@@ -139,14 +175,25 @@ bool DeviceSession::run_kernel_batch() {
       if (!waits_done) break;
       if (!program) program = c.program;
       if (c.program != program) break;
-      batch.emplace_back(queue, &c);
+      // The golden build runs a launch of several compute units only alone on its queue.
+      const model::KernelInfo* info = program->program().kernel(c.launch->kernel);
+      const bool several_units = info && info->total_compute_units() > 1;
+      if (kind_ == DeviceKind::golden && several_units && taken > 0) break;
       earlier.insert(c.event);
+      ++taken;
+      if (kind_ == DeviceKind::golden && several_units) break;
+    }
+    for (size_t i = 0; i < taken; ++i) {
+      batch.emplace_back(queue, std::move(commands.front()));
+      commands.pop_front();
     }
   }
   if (batch.empty()) return false;
 
-  std::unique_ptr<KernelBackend> backend;
-  {
+  const uint64_t wall_start = wall_ns();
+  BackendResult result;
+  try {
+    std::unique_ptr<KernelBackend> backend;
     const std::shared_ptr<const model::SdkNative> native = program->native(kind_);
     if (kind_ == DeviceKind::golden) {
       backend = make_sdk_thread_backend(native, golden_timeout());
@@ -155,16 +202,12 @@ bool DeviceSession::run_kernel_batch() {
       options.host_pipe_ns_per_word = board_["host_pipe_ns_per_word"];
       backend = make_sdk_model_backend(native, options);
     }
-  }
-  for (auto& [queue, command] : batch) {
-    command->event->status = CL_RUNNING;
-    KernelLaunch launch = *command->launch;
-    launch.queue = queue;
-    backend->launch(launch);
-  }
-  const uint64_t wall_start = wall_ns();
-  BackendResult result;
-  try {
+    for (auto& [queue, command] : batch) {
+      command.event->status = CL_RUNNING;
+      KernelLaunch launch = *command.launch;
+      launch.queue = queue;
+      backend->launch(launch);
+    }
     std::lock_guard lock(run_mutex());
     result = backend->wait();
   } catch (const model::DeadlockError& e) {
@@ -213,27 +256,36 @@ bool DeviceSession::run_kernel_batch() {
       total.max_fill = std::max(total.max_fill, c.max_fill);
     }
   }
-  // The batch's commands leave their queues (each was at its queue's head, in order).
-  std::set<const Command*> done;
-  for (size_t i = 0; i < batch.size(); ++i) {
-    complete(*batch[i].second, spans[i].first, spans[i].second);
-    done.insert(batch[i].second);
-  }
-  for (auto& [queue, commands] : pending_)
-    while (!commands.empty() && done.count(&commands.front())) commands.pop_front();
+  for (size_t i = 0; i < batch.size(); ++i)
+    complete(batch[i].second, spans[i].first, spans[i].second);
   return true;
 }
 
 bool DeviceSession::step() {
+  busy_ = true;
   bool progress = false;
   for (auto& [queue, commands] : pending_)
-    while (!commands.empty() && !commands.front().launch && ready(commands.front())) {
+    while (!commands.empty() &&
+           (failed(commands.front()) || (!commands.front().launch && ready(commands.front())))) {
       Command command = std::move(commands.front());
       commands.pop_front();
-      run_host_command(command);
+      if (failed(command))
+        fail(command);
+      else
+        run_host_command(command);
       progress = true;
     }
-  return run_kernel_batch() || progress;
+  if (run_kernel_batch()) progress = true;
+  // An out-of-order queue's commands each had a queue of their own.
+  std::erase_if(pending_, [](const auto& queue) { return queue.second.empty(); });
+  busy_ = false;
+  settle();
+  return progress;
+}
+
+bool DeviceSession::idle() const {
+  return std::all_of(pending_.begin(), pending_.end(),
+                     [](const auto& queue) { return queue.second.empty(); });
 }
 
 bool DeviceSession::run_until(const std::function<bool()>& done, bool must) {
@@ -249,10 +301,7 @@ bool DeviceSession::run_until(const std::function<bool()>& done, bool must) {
 }
 
 void DeviceSession::run_pending() {
-  run_until([this] {
-    return std::all_of(pending_.begin(), pending_.end(),
-                       [](const auto& queue) { return queue.second.empty(); });
-  });
+  run_until([this] { return idle(); });
 }
 
 void DeviceSession::end_program(const std::string& what, const std::string& report, int status) {
@@ -271,22 +320,22 @@ void DeviceSession::end_program(const std::string& what, const std::string& repo
 
 void DeviceSession::finish_report() {
   if (reported_) return;
+  if (busy_) {  // asked from inside a step (the context's last release): once it has settled
+    report_wanted_ = true;
+    return;
+  }
+  reported_ = true;
   // What the host left pending still runs (a real device would finish it), unless it waits for
   // a user event nobody sets.
-  run_until(
-      [this] {
-        return std::all_of(pending_.begin(), pending_.end(),
-                           [](const auto& queue) { return queue.second.empty(); });
-      },
-      false);
-  reported_ = true;
+  run_until([this] { return idle(); }, false);
   if (kind_ != DeviceKind::model || kernel_runs_ + transfers_ == 0) return;
   model::TimingReport timing;
   timing.design = context_name_;
   timing.board = board_.name;
   timing.clock_mhz = clock_mhz_;
   timing.total_cycles = kernel_cycles_;
-  for (auto& [name, k] : kernel_stats_) timing.kernels.push_back(k);
+  for (auto& [name, k] : kernel_stats_)
+    if (k.invocations > 0) timing.kernels.push_back(k);  // not the program's idle kernels
   for (auto& [name, c] : channel_stats_) timing.channels.push_back(c);
   timing.warnings = warnings_;
 

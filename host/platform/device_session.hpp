@@ -50,6 +50,13 @@ class BuiltProgram {
   std::map<DeviceKind, std::shared_ptr<const model::SdkNative>> natives_;
 };
 
+// clSetEventCallback's: called once the event has `on_status` (or an error).
+struct EventCallback {
+  cl_int on_status;
+  void(CL_CALLBACK* notify)(cl_event, cl_int, void*);
+  void* user_data;
+};
+
 // One command of a queue. Its event is completed (and timed) when it has run.
 struct Command {
   cl_event event = nullptr;
@@ -60,7 +67,10 @@ struct Command {
   std::function<void()> host_action;
   uint64_t bytes_to_device = 0, bytes_from_device = 0;  // what the host action moves over PCIe
   std::vector<cl_mem> retained;                         // held (hold_mem) until it has run
-  bool barrier = false;  // clEnqueueBarrier: the queue's later commands wait for every earlier one
+  // A marker or barrier: no work; with `waits_for_earlier` it waits for every earlier command of
+  // its queue, with `holds_later` every later one waits for it (what matters out of order).
+  bool barrier = false;
+  bool waits_for_earlier = false, holds_later = false;
 };
 
 class DeviceSession {
@@ -76,6 +86,8 @@ class DeviceSession {
   // status asked while it waits for a user event).
   bool run_until(const std::function<bool()>& done, bool must = true);
   void run_pending();  // every pending command of every queue
+  bool step();         // runs what can run now; false if nothing could
+  [[noreturn]] void end_program(const std::string& what, const std::string& report, int status);
   // A fresh queue number (each out-of-order command gets one: it waits only for its wait list).
   int new_queue() { return next_queue_++; }
   DeviceKind kind() const { return kind_; }
@@ -83,19 +95,25 @@ class DeviceSession {
 
  private:
   bool ready(const Command& command) const;
-  bool step();  // runs what can run now; false if nothing could
+  bool failed(const Command& command) const;  // a wait has a negative status
+  void fail(Command& command);
+  bool idle() const;
   void run_host_command(Command& command);
   // Runs, as one run of a build, the leading kernels of every queue that can start now.
   bool run_kernel_batch();
-  void complete(Command& command, uint64_t start_ns, uint64_t end_ns);
+  void complete(Command& command, uint64_t start_ns, uint64_t end_ns, cl_int status = CL_COMPLETE);
+  void settle();  // the deferred callbacks and releases, once the session is consistent
   uint64_t wall_ns() const;
-  [[noreturn]] void end_program(const std::string& what, const std::string& report, int status);
 
   DeviceKind kind_;
   std::string context_name_;
   std::map<int, std::deque<Command>> pending_;
   int next_queue_ = 1 << 20;
   bool reported_ = false;
+  bool busy_ = false;           // inside a step: releases and callbacks wait (settle)
+  bool report_wanted_ = false;  // the context ended during a step
+  std::vector<cl_event> released_;
+  std::vector<std::pair<cl_event, EventCallback>> notifications_;
   std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
 
   // The model device's board and timeline.

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "platform/api_install.hpp"
 #include "platform/enqueue.hpp"
@@ -49,12 +50,24 @@ cl_int enqueue(cl_command_queue q, cl_command_type type, Command command, cl_uin
   // Only events not yet complete are worth remembering for clFinish and barriers.
   if (q->issued.size() > 64)
     std::erase_if(q->issued, [](cl_event e) { return e->status == CL_COMPLETE; });
-  if (command.barrier && q->out_of_order())
-    for (cl_event e : q->issued)
-      if (e->status != CL_COMPLETE) {
-        ++e->count.references;
-        command.waits.push_back(e);
-      }
+  if (q->out_of_order()) {
+    // A barrier waits for every earlier command of the queue, and every later one for it.
+    if (command.waits_for_earlier)
+      for (cl_event e : q->issued)
+        if (e->status != CL_COMPLETE) {
+          ++e->count.references;
+          command.waits.push_back(e);
+        }
+    if (q->last_barrier && q->last_barrier->status != CL_COMPLETE) {
+      ++q->last_barrier->count.references;
+      command.waits.push_back(q->last_barrier);
+    }
+    if (command.holds_later) {
+      if (q->last_barrier) release_event(q->last_barrier);
+      ++event->count.references;  // the queue's, until the next barrier
+      q->last_barrier = event;
+    }
+  }
   q->issued.push_back(event);
   ++event->count.references;  // kept for the queue's issued list until the event is done with
   DeviceSession& session = q->context->session(q->device);
@@ -64,17 +77,41 @@ cl_int enqueue(cl_command_queue q, cl_command_type type, Command command, cl_uin
   return CL_SUCCESS;
 }
 
+namespace {
+
+// Steps every device of the context (a wait list may hold another device's events) until `done`;
+// with nothing left that can run, a deadlock (`must`) or false.
+bool run_context_until(cl_context c, cl_device_id device, const std::function<bool()>& done,
+                       bool must) {
+  DeviceSession& awaited = c->session(device);
+  while (!done()) {
+    bool progress = false;
+    for (auto& [d, session] : c->sessions) progress = session->step() || progress;
+    if (progress) continue;
+    if (!must) return false;
+    awaited.end_program("DEADLOCK",
+                        "the host waits for commands that wait for events that never complete "
+                        "(a user event never set, or wait lists that close a cycle)\n",
+                        4);
+  }
+  return true;
+}
+
+bool ended(cl_event e) { return e->status == CL_COMPLETE || e->status < 0; }
+
+}  // namespace
+
 void wait_for_queue(cl_command_queue q) {
-  q->context->session(q->device).run_until([q] {
-    return std::all_of(q->issued.begin(), q->issued.end(),
-                       [](cl_event e) { return e->status == CL_COMPLETE; });
-  });
+  run_context_until(
+      q->context, q->device, [q] { return std::all_of(q->issued.begin(), q->issued.end(), ended); },
+      true);
 }
 
 bool wait_for_event(cl_event e, bool must) {
-  if (e->status == CL_COMPLETE || !e->queue) return e->status == CL_COMPLETE;
-  return e->queue->context->session(e->queue->device)
-      .run_until([e] { return e->status == CL_COMPLETE; }, must);
+  if (ended(e) || !e->queue) return e->status == CL_COMPLETE;
+  return run_context_until(
+             e->queue->context, e->queue->device, [e] { return ended(e); }, must) &&
+         e->status == CL_COMPLETE;
 }
 
 namespace {
@@ -85,6 +122,9 @@ cl_int enqueue_launch(cl_command_queue q, cl_kernel k, cl_uint dims, const size_
   if (!alive(q)) return CL_INVALID_COMMAND_QUEUE;
   if (!alive(k)) return CL_INVALID_KERNEL;
   if (k->program->context != q->context) return CL_INVALID_CONTEXT;
+  const auto& devices = k->program->devices;
+  if (std::find(devices.begin(), devices.end(), q->device) == devices.end())
+    return CL_INVALID_PROGRAM_EXECUTABLE;  // not built for the queue's device
   const model::KernelInfo& info = *k->info;
   KernelLaunch launch;
   launch.kernel = info.name;
@@ -157,12 +197,15 @@ cl_int CL_API_CALL enqueue_task(cl_command_queue q, cl_kernel k, cl_uint num_wai
   return enqueue_launch(q, k, 0, nullptr, nullptr, nullptr, true, num_waits, waits, event);
 }
 
-cl_int enqueue_mark(cl_command_queue q, cl_command_type type, bool barrier, cl_uint num_waits,
+// A marker or barrier without a wait list waits for every earlier command of its queue; a
+// barrier (or clEnqueueWaitForEvents) holds every later one.
+cl_int enqueue_mark(cl_command_queue q, cl_command_type type, bool holds_later, cl_uint num_waits,
                     const cl_event* waits, cl_event* event) {
   if (cl_int e = check_enqueue(q, num_waits, waits); e != CL_SUCCESS) return e;
   Command command;
-  // A barrier, and a marker without a wait list, waits for every earlier command of its queue.
-  command.barrier = barrier || num_waits == 0;
+  command.barrier = true;
+  command.waits_for_earlier = num_waits == 0;
+  command.holds_later = holds_later;
   return enqueue(q, type, std::move(command), num_waits, waits, event, false);
 }
 
@@ -193,7 +236,10 @@ cl_int CL_API_CALL enqueue_wait_for_events(cl_command_queue q, cl_uint num_event
                                            const cl_event* events) {
   std::lock_guard lock(api_mutex());
   if (num_events == 0 || !events) return CL_INVALID_VALUE;
-  return enqueue_mark(q, CL_COMMAND_BARRIER, false, num_events, events, nullptr);
+  for (cl_uint i = 0; i < num_events; ++i)
+    if (!alive(events[i])) return CL_INVALID_EVENT;
+  // Every later command of the queue waits for these events: a barrier on them.
+  return enqueue_mark(q, CL_COMMAND_BARRIER, true, num_events, events, nullptr);
 }
 
 cl_int CL_API_CALL wait_for_events(cl_uint num_events, const cl_event* events) {
@@ -204,7 +250,7 @@ cl_int CL_API_CALL wait_for_events(cl_uint num_events, const cl_event* events) {
     if (events[i]->context != events[0]->context) return CL_INVALID_CONTEXT;
   }
   for (cl_uint i = 0; i < num_events; ++i) {
-    if (!events[i]->queue && events[i]->status != CL_COMPLETE) {
+    if (!events[i]->queue && events[i]->status > CL_COMPLETE) {
       // A user event completes only when the host sets it; waiting for it here never ends.
       std::fflush(stdout);
       fmt::print(stderr,
@@ -286,8 +332,9 @@ cl_int CL_API_CALL set_event_callback(cl_event e, cl_int on_status,
     return CL_INVALID_VALUE;
   // Commands run when the host waits, and every status is passed then: every callback is
   // called on completion (or now, when the event already has its status).
-  if (e->status == CL_COMPLETE ||
-      (e->status <= on_status && e->status >= 0 && on_status != CL_COMPLETE))
+  if (e->status < 0)
+    notify(e, e->status, user_data);
+  else if (e->status <= on_status)  // CL_COMPLETE 0 < CL_RUNNING 1 < CL_SUBMITTED 2
     notify(e, on_status, user_data);
   else
     e->callbacks.push_back({on_status, notify, user_data});

@@ -42,7 +42,12 @@ cl_mem CL_API_CALL create_buffer(cl_context c, cl_mem_flags flags, size_t size, 
     m->host_ptr = host_ptr;
     m->storage = static_cast<std::byte*>(host_ptr);
   } else {
-    m->owned.reset(new (std::align_val_t(64)) std::byte[size]());
+    try {
+      m->owned.reset(new (std::align_val_t(64)) std::byte[size]());
+    } catch (const std::bad_alloc&) {
+      delete m;
+      return with_error<cl_mem>(errcode_ret, CL_MEM_OBJECT_ALLOCATION_FAILURE, nullptr);
+    }
     m->storage = m->owned.get();
     if (flags & CL_MEM_COPY_HOST_PTR) std::memcpy(m->storage, host_ptr, size);
   }
@@ -208,6 +213,11 @@ void* CL_API_CALL enqueue_map_buffer(cl_command_queue q, cl_mem m, cl_bool block
   if (bytes == 0 || (flags & ~known) ||
       ((flags & CL_MAP_WRITE_INVALIDATE_REGION) && (flags & (CL_MAP_READ | CL_MAP_WRITE))))
     return with_error<void*>(errcode_ret, CL_INVALID_VALUE, nullptr);
+  const bool reads = flags & CL_MAP_READ;
+  const bool writes = flags & (CL_MAP_WRITE | CL_MAP_WRITE_INVALIDATE_REGION);
+  if ((reads && (m->flags & (CL_MEM_HOST_WRITE_ONLY | CL_MEM_HOST_NO_ACCESS))) ||
+      (writes && (m->flags & (CL_MEM_HOST_READ_ONLY | CL_MEM_HOST_NO_ACCESS))))
+    return with_error<void*>(errcode_ret, CL_INVALID_OPERATION, nullptr);
   if (cl_int e = check_enqueue(q, num_waits, waits); e != CL_SUCCESS)
     return with_error<void*>(errcode_ret, e, nullptr);
   Command command = buffer_command({m});

@@ -50,7 +50,7 @@ cl_int CL_API_CALL get_device_ids(cl_platform_id platform, cl_device_type type, 
   if (platform && platform != the_platform()) return CL_INVALID_PLATFORM;
   const cl_device_type known = CL_DEVICE_TYPE_DEFAULT | CL_DEVICE_TYPE_CPU | CL_DEVICE_TYPE_GPU |
                                CL_DEVICE_TYPE_ACCELERATOR | CL_DEVICE_TYPE_CUSTOM;
-  if (type != CL_DEVICE_TYPE_ALL && (type & ~known)) return CL_INVALID_DEVICE_TYPE;
+  if (type == 0 || (type != CL_DEVICE_TYPE_ALL && (type & ~known))) return CL_INVALID_DEVICE_TYPE;
   if ((num_entries == 0 && devices) || (!devices && !num_devices)) return CL_INVALID_VALUE;
   std::vector<cl_device_id> found;
   if (type & (CL_DEVICE_TYPE_ACCELERATOR | CL_DEVICE_TYPE_DEFAULT)) found = the_devices();
@@ -111,8 +111,40 @@ cl_int CL_API_CALL get_device_info(cl_device_id device, cl_device_info name, siz
     case CL_DEVICE_ENDIAN_LITTLE:
     case CL_DEVICE_AVAILABLE:
     case CL_DEVICE_COMPILER_AVAILABLE:
-    case CL_DEVICE_LINKER_AVAILABLE:
+    case CL_DEVICE_PREFERRED_INTEROP_USER_SYNC:
       return answer_value<cl_bool>(size, value, size_ret, CL_TRUE);
+    case CL_DEVICE_LINKER_AVAILABLE:  // no clLinkProgram
+      return answer_value<cl_bool>(size, value, size_ret, CL_FALSE);
+    case CL_DEVICE_GLOBAL_MEM_CACHE_TYPE:
+      return answer_value<cl_device_mem_cache_type>(size, value, size_ret, CL_NONE);
+    case CL_DEVICE_GLOBAL_MEM_CACHE_SIZE:
+      return answer_value<cl_ulong>(size, value, size_ret, 0);
+    case CL_DEVICE_GLOBAL_MEM_CACHELINE_SIZE:
+    case CL_DEVICE_MAX_SAMPLERS:
+    case CL_DEVICE_MAX_READ_IMAGE_ARGS:
+    case CL_DEVICE_MAX_WRITE_IMAGE_ARGS:
+    case CL_DEVICE_PARTITION_MAX_SUB_DEVICES:
+      return answer_value<cl_uint>(size, value, size_ret, 0);
+    case CL_DEVICE_MAX_CONSTANT_ARGS:
+      return answer_value<cl_uint>(size, value, size_ret, 8);
+    case CL_DEVICE_MIN_DATA_TYPE_ALIGN_SIZE:
+      return answer_value<cl_uint>(size, value, size_ret, 128);
+    case CL_DEVICE_IMAGE2D_MAX_WIDTH:
+    case CL_DEVICE_IMAGE2D_MAX_HEIGHT:
+    case CL_DEVICE_IMAGE3D_MAX_WIDTH:
+    case CL_DEVICE_IMAGE3D_MAX_HEIGHT:
+    case CL_DEVICE_IMAGE3D_MAX_DEPTH:
+    case CL_DEVICE_IMAGE_MAX_BUFFER_SIZE:
+    case CL_DEVICE_IMAGE_MAX_ARRAY_SIZE:
+      return answer_value<size_t>(size, value, size_ret, 0);
+    case CL_DEVICE_DOUBLE_FP_CONFIG:
+    case CL_DEVICE_HALF_FP_CONFIG:
+      return answer_value<cl_device_fp_config>(size, value, size_ret, 0);
+    case CL_DEVICE_PARTITION_PROPERTIES:
+    case CL_DEVICE_PARTITION_TYPE:
+      return answer_value<cl_device_partition_property>(size, value, size_ret, 0);
+    case CL_DEVICE_PARTITION_AFFINITY_DOMAIN:
+      return answer_value<cl_device_affinity_domain>(size, value, size_ret, 0);
     case CL_DEVICE_IMAGE_SUPPORT:
     case CL_DEVICE_ERROR_CORRECTION_SUPPORT:
     case CL_DEVICE_HOST_UNIFIED_MEMORY:

@@ -130,6 +130,7 @@ model::SdkSource source_from_options(const std::string& options, std::string& lo
 cl_int build(cl_program p, const std::string& options) {
   p->build_log.clear();
   p->build_options = options;
+  p->built.reset();  // a failed rebuild leaves no executable
   model::SdkSource source;
   try {
     if (!p->binary.empty()) {
