@@ -565,3 +565,13 @@ add_test(NAME platform/model_honours_channel_depths
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_channel_depths.cmake)
 set_tests_properties(platform/model_honours_channel_depths PROPERTIES LABELS platform
                      FIXTURES_REQUIRED aocx_channel_pipeline TIMEOUT 300)
+# aoc's own one-dash options (-v, -g, -fp-relaxed, -board=NAME) wherever they stand.
+add_test(NAME platform/aoc_takes_aocs_options
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DDIR=${CMAKE_SOURCE_DIR}
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/platform_aoc_options.txt
+                 -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_command_golden.cmake
+                 -- $<TARGET_FILE:threefold> aoc -v -fp-relaxed
+                    tests/platform/kernels/channel_pipeline.cl -g -board=de5net
+                    -o ${platform_out}/channel_pipeline_options.aocx)
+set_tests_properties(platform/aoc_takes_aocs_options PROPERTIES LABELS platform TIMEOUT 60)

@@ -108,7 +108,9 @@ std::vector<std::string> aoc_style_arguments(int argc, char** argv) {
   static const std::set<std::string> takes_value = {"-o", "-D", "-I"};
   for (size_t i = 2; i < args.size(); ++i) {
     std::string& a = args[i];
-    if (a.size() < 3 || a[0] != '-' || a[1] == '-' || takes_value.count(a.substr(0, 2))) continue;
+    if (a.size() < 2 || a[0] != '-' || a[1] == '-' || a == "-h" ||
+        takes_value.count(a.substr(0, 2)))
+      continue;
     const std::string name = a.substr(1, a.find('=') - 1);
     if (name == "board" || name == "march") {
       a = "-" + a;
@@ -138,7 +140,7 @@ void add_aoc_command(CLI::App& app) {
       ->default_str("de5net");
   command->add_option("--march", options->march,
                       "-march=emulator: no estimate, as the SDK's emulator flow");
-  command->add_option("--aoc-option", options->ignored, "")->group("");
+  command->add_option("--aoc-option", options->ignored, "")->allow_extra_args(false)->group("");
   command->callback([options] { run_aoc(*options); });
 }
 
