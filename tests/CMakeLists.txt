@@ -509,6 +509,16 @@ platform_host_test(channel_pipeline_deadlock status=4 channel_pipeline channel_p
                    --forget-producer)
 platform_host_test(api_misuse_threefold golden-model api_misuse vector_ops --threefold)
 platform_host_test(api_misuse_out_of_bounds status=1 api_misuse vector_ops --out-of-bounds)
+# Under AddressSanitizer the model device cannot end a run with an exception thrown after
+# sc_start (a deadlock, an out-of-bounds access): libsystemc's coroutines annotate their stack
+# switches wrongly, and the correction (model/cycle/systemc_asan_fibers.cpp) works by
+# interposing libsystemc's and libasan's symbols, which only the executable can do, not an ICD
+# the loader opens. ASan then reports the unwound frames as a stack-buffer-overflow. Those two
+# run on golden there; every build without sanitizers runs them on both devices.
+if(THREEFOLD_SANITIZE MATCHES "address")
+  set_tests_properties(platform/channel_pipeline_deadlock platform/api_misuse_out_of_bounds
+                       PROPERTIES ENVIRONMENT "CHECK_HOST_DEVICES=golden")
+endif()
 platform_host_test(events_golden_model golden-model events vector_ops)
 platform_host_test(events_teardown_golden_model golden-model events vector_ops --teardown)
 add_test(NAME platform/api_misuse_pocl

@@ -10,8 +10,10 @@
 namespace threefold::platform {
 namespace {
 
+// Never destroyed: the objects stay reachable (and valid handles) until the process ends, also
+// for the leak checker, which looks after the static destructors have run.
 std::unordered_map<const void*, ObjectKind>& registry() {
-  static std::unordered_map<const void*, ObjectKind> objects;
+  static auto& objects = *new std::unordered_map<const void*, ObjectKind>();
   return objects;
 }
 
@@ -121,7 +123,7 @@ std::recursive_mutex& api_mutex() {
 }
 
 std::vector<cl_context>& live_contexts() {
-  static std::vector<cl_context> contexts;
+  static auto& contexts = *new std::vector<cl_context>();  // never destroyed, as the registry
   return contexts;
 }
 

@@ -6,6 +6,7 @@
 #   golden-model       exit 0 on both threefold devices and the same stdout
 #   status=N           exit status N on both threefold devices (a deadlock's is 4)
 # Each run's stdout and stderr stay in OUT_DIR as NAME.DEVICE.out/.err for a look afterwards.
+# CHECK_HOST_DEVICES (default "golden model") names the threefold devices to run on.
 set -u
 name=$1 what=$2 icd=$3 out=$4 aocx=$5 source=$6 host=$7
 shift 7
@@ -33,9 +34,10 @@ case "$what" in
   *) echo "check_host.sh: unknown check '$what'"; exit 2 ;;
 esac
 threefold=(OCL_ICD_VENDORS="$icd" THREEFOLD_QUIET=1)
-run golden "$expected" "${threefold[@]}" THREEFOLD_DEVICES=golden -- --aocx "$aocx" "$@"
-run model "$expected" "${threefold[@]}" THREEFOLD_DEVICES=model -- --aocx "$aocx" "$@"
-labels=(golden model)
+read -r -a labels <<<"${CHECK_HOST_DEVICES:-golden model}"
+for device in "${labels[@]}"; do
+  run "$device" "$expected" "${threefold[@]}" THREEFOLD_DEVICES="$device" -- --aocx "$aocx" "$@"
+done
 if [ "$what" = pocl-golden-model ]; then
   run pocl 0 OCL_ICD_VENDORS=/etc/OpenCL/vendors -- --source "$source" \
     --platform "Portable Computing Language" "$@"

@@ -46,12 +46,13 @@ int main(int argc, char** argv) {
   std::vector<int> out(n + 1);
   CHECK(clEnqueueReadBuffer(consumer_queue, out_buf, CL_TRUE, 0, sizeof(int) * (n + 1), out.data(),
                             0, nullptr, nullptr));
-  int wrong = 0, checksum = 0;
+  int wrong = 0;
+  unsigned checksum = 0;  // wraps, as the kernel's
   for (int i = 0; i < n; ++i) {
     wrong += out[i] != 2 * in[i] + 1;
-    checksum = checksum * 31 + (2 * in[i] + 1);
+    checksum = checksum * 31u + unsigned(2 * in[i] + 1);
   }
-  wrong += out[n] != checksum;
+  wrong += out[n] != int(checksum);
   std::printf("consumer out hash %016llx checksum %d wrong %d\n",
               fnv1a(out.data(), sizeof(int) * (n + 1)), out[n], wrong);
   if (options.timing) {

@@ -20,11 +20,11 @@ __kernel void twice(void) {
 
 __attribute__((task))
 __kernel void consumer(__global int* restrict out, int n) {
-  int checksum = 0;
+  uint checksum = 0;  /* wraps */
   for (int i = 0; i < n; ++i) {
     const int v = read_channel_intel(from_twice);
-    checksum = checksum * 31 + v;
+    checksum = checksum * 31u + (uint)v;
     out[i] = v;
   }
-  out[n] = checksum;
+  out[n] = (int)checksum;
 }
