@@ -30,11 +30,12 @@ std::mutex& run_mutex() {
 // Exit statuses as threefold's commands use them (README).
 constexpr int error_status = 1, deadlock_status = 4, timeout_status = 5;
 
-}  // namespace
-
+// The golden device's time limit for one run of kernels ($THREEFOLD_TIMEOUT_S).
 std::chrono::milliseconds golden_timeout() {
   return std::chrono::milliseconds(int64_t(settings().golden_timeout_s * 1000));
 }
+
+}  // namespace
 
 BuiltProgram::BuiltProgram(model::SdkSource source, model::SdkProgram program)
     : source_(std::move(source)), program_(std::move(program)) {}
@@ -298,10 +299,6 @@ bool DeviceSession::run_until(const std::function<bool()>& done, bool must) {
                 deadlock_status);
   }
   return true;
-}
-
-void DeviceSession::run_pending() {
-  run_until([this] { return idle(); });
 }
 
 void DeviceSession::end_program(const std::string& what, const std::string& report, int status) {

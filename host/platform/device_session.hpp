@@ -85,12 +85,10 @@ class DeviceSession {
   // deadlocked: with `must` it ends with the report, else this returns false (an event's
   // status asked while it waits for a user event).
   bool run_until(const std::function<bool()>& done, bool must = true);
-  void run_pending();  // every pending command of every queue
-  bool step();         // runs what can run now; false if nothing could
+  bool step();  // runs what can run now; false if nothing could
   [[noreturn]] void end_program(const std::string& what, const std::string& report, int status);
   // A fresh queue number (each out-of-order command gets one: it waits only for its wait list).
   int new_queue() { return next_queue_++; }
-  DeviceKind kind() const { return kind_; }
   void finish_report();  // once: prints (and writes $THREEFOLD_REPORT) what the device did
 
  private:
@@ -129,8 +127,5 @@ class DeviceSession {
   std::map<std::string, model::ChannelStats> channel_stats_;
   std::vector<std::string> warnings_;
 };
-
-// The golden device's time limit for one run of kernels ($THREEFOLD_TIMEOUT_S, default 600 s).
-std::chrono::milliseconds golden_timeout();
 
 }  // namespace threefold::platform
