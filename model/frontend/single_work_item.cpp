@@ -12,21 +12,10 @@
 namespace threefold::model {
 namespace {
 
-// The work-item functions and barriers as clang mangles them for spir64.
-constexpr std::string_view work_item_functions[] = {"_Z13get_global_idj",
-                                                    "_Z12get_local_idj",
-                                                    "_Z12get_group_idj",
-                                                    "_Z15get_global_sizej",
-                                                    "_Z14get_local_sizej",
-                                                    "_Z14get_num_groupsj",
-                                                    "_Z17get_global_offsetj",
-                                                    "_Z12get_work_dimv",
-                                                    "_Z7barrierj",
-                                                    "_Z18work_group_barrierj",
-                                                    "_Z18work_group_barrierj12memory_scope"};
-
 bool is_work_item_function(std::string_view name) {
-  for (std::string_view f : work_item_functions)
+  for (const WorkItemFunction& f : work_item_functions)
+    if (name == f.name) return true;
+  for (const char* f : barrier_functions)
     if (name == f) return true;
   return false;
 }

@@ -22,6 +22,7 @@
 #include "frontend/debug_location.hpp"
 #include "frontend/kernel_ir.hpp"
 #include "frontend/sdk_hls.hpp"
+#include "frontend/single_work_item.hpp"
 #include "native/launch_entry.hpp"
 #include "native/native_module.hpp"
 #include "support/content_hash.hpp"
@@ -34,24 +35,9 @@ namespace {
 // PoCL's generic x86-64 kernel library (Debian's pocl-opencl-icd): the OpenCL built-ins.
 constexpr const char* builtins_library = "/usr/share/pocl/kernel-x86_64-pc-linux-gnu-GENERIC.bc";
 
-// The OpenCL work-item functions (spir64 mangling) and the tf_sdk_work_item query each maps to.
-struct WorkItemFunction {
-  const char* name;
-  int query;
-};
-constexpr WorkItemFunction work_item_functions[] = {
-    {"_Z13get_global_idj", 0},
-    {"_Z12get_local_idj", 1},
-    {"_Z12get_group_idj", 2},
-    {"_Z15get_global_sizej", 3},
-    {"_Z14get_local_sizej", 4},
-    {"_Z14get_num_groupsj", 5},
-    {"_Z17get_global_offsetj", 6},
-    {"_Z12get_work_dimv", 7},
-    {"__tf_compute_id", compute_id_query},
-};
-constexpr const char* barrier_functions[] = {"_Z7barrierj", "_Z18work_group_barrierj",
-                                             "_Z18work_group_barrierj12memory_scope"};
+// get_compute_id(), which the prelude maps to this, is answered like the work-item functions
+// (frontend/single_work_item.hpp has those and the barriers).
+constexpr WorkItemFunction compute_id_function = {"__tf_compute_id", compute_id_query};
 constexpr const char* fence_functions[] = {"_Z9mem_fencej", "_Z14read_mem_fencej",
                                            "_Z15write_mem_fencej"};
 constexpr const char* channel_prefix = "tf_channel.";
@@ -72,7 +58,10 @@ bool define_work_item_functions(llvm::Module& module) {
     llvm::IRBuilder<> b(llvm::BasicBlock::Create(f->getContext(), "entry", f));
     fill(b);
   };
-  for (const WorkItemFunction& w : work_item_functions) {
+  std::vector<WorkItemFunction> answered(std::begin(work_item_functions),
+                                         std::end(work_item_functions));
+  answered.push_back(compute_id_function);
+  for (const WorkItemFunction& w : answered) {
     llvm::Function* f = module.getFunction(w.name);
     if (!f || !f->isDeclaration()) continue;
     give_body(f, [&](llvm::IRBuilder<>& b) {
