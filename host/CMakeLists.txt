@@ -87,6 +87,9 @@ add_executable(threefold
 )
 target_link_libraries(threefold PRIVATE threefold_cli threefold_platform threefold_testbench_runner threefold_sweep threefold_io threefold_stereo threefold_sim threefold_render threefold_report threefold_runner
                                         threefold_model CLI11::CLI11 nlohmann_json::nlohmann_json threefold_warnings)
+# The OpenCL platform the binary may load binds its front end's attribute table to the binary's
+# (model/frontend/sdk_frontend.cpp).
+target_link_options(threefold PRIVATE -Wl,--export-dynamic-symbol=threefold_sdk_attribute_table)
 set_source_files_properties(cli/platform_command.cpp PROPERTIES COMPILE_DEFINITIONS
                             "THREEFOLD_ICD_DIR=\"${CMAKE_BINARY_DIR}/icd\"")
 set_target_properties(threefold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -174,6 +177,7 @@ add_library(threefold_platform STATIC
   platform/device_session.cpp
   platform/dispatch_table.cpp
   platform/enqueue_api.cpp
+  platform/host_pipe_api.cpp
   platform/memory_api.cpp
   platform/platform_api.cpp
   platform/platform_settings.cpp

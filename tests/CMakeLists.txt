@@ -478,13 +478,13 @@ threefold_gtest(sdk_model_timing_tests AREA model LABEL model TIMEOUT 300
 
 # ---- the threefold OpenCL platform (issue 15): unmodified host programs, .aocx from aoc -------
 # The host programs link only the ICD loader; the loader finds threefold through OCL_ICD_VENDORS.
-foreach(host vector_ops channel_pipeline api_misuse events)
+foreach(host vector_ops channel_pipeline api_misuse events pipe_stream)
   add_executable(platform_host_${host} platform/hosts/host_${host}.cpp)
   target_link_libraries(platform_host_${host} PRIVATE OpenCL::OpenCL)
   add_dependencies(platform_host_${host} threefold_opencl)
 endforeach()
 set(platform_out ${CMAKE_CURRENT_BINARY_DIR}/platform)
-foreach(kernels vector_ops channel_pipeline)
+foreach(kernels vector_ops channel_pipeline host_pipe_stream)
   add_test(NAME platform/aoc_${kernels}
            COMMAND threefold aoc ${CMAKE_CURRENT_SOURCE_DIR}/platform/kernels/${kernels}.cl
                    -o ${platform_out}/${kernels}.aocx -board=de5net)
@@ -509,6 +509,14 @@ platform_host_test(channel_pipeline_deadlock status=4 channel_pipeline channel_p
                    --forget-producer)
 platform_host_test(api_misuse_threefold golden-model api_misuse vector_ops --threefold)
 platform_host_test(api_misuse_out_of_bounds status=1 api_misuse vector_ops --out-of-bounds)
+# Host pipes (cl_intel_fpga_host_pipe): the host feeds and drains two kernels joined by a
+# channel while they run; writing the whole stream before reading deadlocks host and kernels,
+# on the model device, whose pipes and channels have their depths (golden's have no bound).
+platform_host_test(host_pipe_stream_golden_model golden-model pipe_stream host_pipe_stream)
+platform_host_test(host_pipe_stream_deadlock status=4 pipe_stream host_pipe_stream
+                   --write-all-first)
+set_tests_properties(platform/host_pipe_stream_deadlock PROPERTIES ENVIRONMENT
+                     "CHECK_HOST_DEVICES=model")
 # Under AddressSanitizer the model device cannot end a run with an exception thrown after
 # sc_start (a deadlock, an out-of-bounds access): libsystemc's coroutines annotate their stack
 # switches wrongly, and the correction (model/cycle/systemc_asan_fibers.cpp) works by
@@ -518,6 +526,8 @@ platform_host_test(api_misuse_out_of_bounds status=1 api_misuse vector_ops --out
 if(THREEFOLD_SANITIZE MATCHES "address")
   set_tests_properties(platform/channel_pipeline_deadlock platform/api_misuse_out_of_bounds
                        PROPERTIES ENVIRONMENT "CHECK_HOST_DEVICES=golden")
+  # Its deadlock is the model device's alone (above).
+  set_tests_properties(platform/host_pipe_stream_deadlock PROPERTIES DISABLED TRUE)
 endif()
 platform_host_test(events_golden_model golden-model events vector_ops)
 platform_host_test(events_teardown_golden_model golden-model events vector_ops --teardown)
@@ -537,15 +547,19 @@ add_test(NAME platform/model_profiling_is_modelled_time
 set_tests_properties(platform/model_profiling_is_modelled_time PROPERTIES LABELS platform
                      FIXTURES_REQUIRED aocx_vector_ops TIMEOUT 300)
 # The seed designs' PoCL host programs, unchanged, on the threefold platform's devices: the same
-# disparity events as on PoCL. channels runs its two kernels on two queues with --pocl-mode
-# concurrent (the platform's one compute unit would make the host program run them one after
-# the other, which deadlocks on the SDK's depth-1 channel). hostpipes is not among them: its
-# PoCL host program drives the portability header's ring-buffer emulation of host pipes, which
-# a platform that is the SDK does not build (host/platform/README.md).
-foreach(design simple combined channels)
+# disparity events as on PoCL, and the model device's time within 1% of the cycle model's run of
+# the design. channels runs its two kernels on two queues with --pocl-mode concurrent (the
+# platform's one compute unit would make the host program run them one after the other, which
+# deadlocks on the SDK's depth-1 channel). hostpipes's host program uses the platform's own host
+# pipes there (its PoCL run: the portability header's ring emulation), its host thread working
+# beside the kernel; the others' host works between the device's runs.
+foreach(design_work simple:serial combined:serial channels:serial hostpipes:beside)
+  string(REPLACE ":" ";" design_work ${design_work})
+  list(GET design_work 0 design)
+  list(GET design_work 1 host_work)
   add_test(NAME platform/seed_${design}_pocl_host_program
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/platform/check_seed_host.sh $<TARGET_FILE:threefold>
-                   ${CMAKE_BINARY_DIR}/icd ${platform_out} ${design}
+                   ${CMAKE_BINARY_DIR}/icd ${platform_out} ${design} ${host_work}
                    ${THREEFOLD_STREAMS_DIR}/nstlogo_disp12-8-3.stereo.txt --left-camera 1
                    --sensor 128x128 --pocl-mode concurrent)
   set_tests_properties(platform/seed_${design}_pocl_host_program PROPERTIES

@@ -38,6 +38,9 @@ struct KernelLaunch {
   std::vector<KernelArg> args;            // in parameter order
   std::optional<runtime::NdRange> range;  // nullopt: a single-work-item launch
   int queue = 0;                          // launches on one queue run in order
+  // The cycle model: the launch starts no earlier than this after the run's start (the host's
+  // launch calls, one after another, each take the board's launch time); untimed builds ignore it.
+  double start_delay_us = 0;
 };
 
 // A host pipe argument or an io("name") channel, fed by the host (`host_writes`) or drained by
@@ -52,6 +55,28 @@ struct HostStream {
   // !host_writes: the host stops reading after a value that starts with these bytes (a stream
   // whose length only the kernels know, ended by a terminator); empty: it reads `count`.
   std::vector<std::byte> end_prefix;
+  // Served while the kernels run (LiveHostPipes): no `input`, no `count`.
+  bool live = false;
+  int depth = 0;  // live: the pipe's capacity in values (clCreatePipe's); 0: the build's own
+};
+
+// Host pipes the host program reads and writes while the kernels run, value by value, as the
+// SDK's clReadPipeIntelFPGA / clWritePipeIntelFPGA do (the OpenCL platform): bind_stream with
+// `live`, launch, take live_host_pipes() on the host's thread, then call wait() on another
+// thread while the host's thread calls these. A call that cannot happen at once waits until it
+// can or until the kernels can go no further without the host ("stuck": every live kernel
+// blocked on a channel that cannot serve it), and only then fails, so a host program that polls
+// sees the kernels' progress without burning simulated time.
+class LiveHostPipes {
+ public:
+  virtual ~LiveHostPipes() = default;
+  virtual bool write(const std::string& pipe, std::span<const std::byte> value) = 0;
+  virtual bool read(const std::string& pipe, std::span<std::byte> value) = 0;
+  // The host makes no more pipe calls in this run: wait() ends without it.
+  virtual void detach() = 0;
+  // The host keeps failing on `pipe` while the kernels are stuck: wait() ends with the
+  // deadlock report, the host's blocked call in it.
+  virtual void give_up(const std::string& pipe, bool write) = 0;
 };
 
 struct BackendResult {
@@ -136,6 +161,9 @@ class KernelBackend {
   virtual void spawn_host(const std::function<void()>& thread) { thread(); }
   // The host's simulated time, or nullptr where the build does not model the host.
   virtual HostClock* host_clock() { return nullptr; }
+  // The live host pipes (after bind_stream with `live` and the launches), or nullptr where the
+  // build has none.
+  virtual LiveHostPipes* live_host_pipes() { return nullptr; }
 
  protected:
   [[noreturn]] void throw_unsupported(const std::string& what) const {

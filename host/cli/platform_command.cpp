@@ -20,22 +20,31 @@ void run_platform(const PlatformOptions& options) {
   const platform::PlatformSettings& s = platform::settings();
   if (options.api) {
     const std::vector<platform::ApiEntry> entries = platform::api_entries();
-    size_t supported = 0;
+    const std::vector<platform::ApiEntry> extensions = platform::extension_entries();
+    size_t supported = 0, extensions_supported = 0;
     for (const auto& e : entries) supported += e.supported;
+    for (const auto& e : extensions) extensions_supported += e.supported;
     if (options.markdown) {
       fmt::print("| OpenCL function | golden device | model device |\n|---|---|---|\n");
       for (const auto& e : entries)
         if (e.supported) fmt::print("| `{}` | yes | yes |\n", e.name);
+      for (const auto& e : extensions)
+        if (e.supported) fmt::print("| `{}` (extension) | yes | yes |\n", e.name);
       fmt::print(
           "\n{} of the {} entries of the dispatch table; every other one returns "
-          "CL_INVALID_OPERATION and names itself once on stderr.\n",
-          supported, entries.size());
+          "CL_INVALID_OPERATION and names itself once on stderr. {} of the SDK's {} extension "
+          "functions (clGetExtensionFunctionAddressForPlatform; the others answer NULL).\n",
+          supported, entries.size(), extensions_supported, extensions.size());
       return;
     }
     for (const auto& e : entries)
       fmt::print("{:<48} {}\n", e.name, e.supported ? "golden, model" : "-");
     fmt::print("{} of {} entries supported (the same on both devices)\n", supported,
                entries.size());
+    fmt::print("extension functions (clGetExtensionFunctionAddressForPlatform):\n");
+    for (const auto& e : extensions)
+      fmt::print("{:<48} {}\n", e.name, e.supported ? "golden, model" : "-");
+    fmt::print("{} of {} extension functions supported\n", extensions_supported, extensions.size());
     return;
   }
   fmt::print("platform   {}\n", s.platform_name);

@@ -37,7 +37,7 @@ struct PreparedLaunch {
   const model::KernelInfo* compute_ids_of = nullptr;
 };
 
-class SdkThreadBackend final : public KernelBackend {
+class SdkThreadBackend final : public KernelBackend, private LiveHostPipes {
  public:
   SdkThreadBackend(std::shared_ptr<const model::SdkNative> native,
                    std::chrono::milliseconds timeout)
@@ -68,7 +68,10 @@ class SdkThreadBackend final : public KernelBackend {
 
   void bind_stream(const HostStream& stream) override {
     void* address = stream_address(stream.name, stream.value_bytes);
-    if (stream.host_writes) {
+    if (stream.live) {
+      live_[stream.name] = {address, stream.value_bytes};
+      if (!stream.host_writes) live_reads_.push_back(stream);
+    } else if (stream.host_writes) {
       std::vector<std::byte> value(size_t(stream.value_bytes));
       for (size_t at = 0; at + size_t(stream.value_bytes) <= stream.input.size();
            at += size_t(stream.value_bytes)) {
@@ -117,9 +120,23 @@ class SdkThreadBackend final : public KernelBackend {
 
   void barrier() override { phases_.emplace_back(); }
 
+  // The kernels start now, on the host's thread, so that the host's first call finds them
+  // running; wait() then only waits. Channels here have no bound: a write always goes.
+  LiveHostPipes* live_host_pipes() override {
+    if (live_.empty()) return nullptr;
+    if (!started_) {
+      if (phases_.size() > 1)
+        throw std::logic_error("live host pipes with launches behind a barrier");
+      runtime_.attach_host();
+      start_autorun_kernels();
+      start_launches(phases_.back());
+      started_ = true;
+    }
+    return this;
+  }
+
   BackendResult wait() override {
-    for (const model::KernelInfo& k : native_->program.kernels)
-      if (k.autorun) start_autorun(k);
+    if (!started_) start_autorun_kernels();
     // The launches between two barriers run together; the host waits for them (the autorun
     // kernels keep waiting on their channels) before the next ones start.
     // One --timeout for the whole run, as pocl counts it.
@@ -129,13 +146,18 @@ class SdkThreadBackend final : public KernelBackend {
                       std::chrono::duration_cast<std::chrono::milliseconds>(
                           deadline - std::chrono::steady_clock::now()));
     };
-    for (size_t phase = 0; phase + 1 < phases_.size(); ++phase) {
+    for (size_t phase = 0; !started_ && phase + 1 < phases_.size(); ++phase) {
       start_launches(phases_[phase]);
       runtime_.settle(time_left());
     }
-    start_launches(phases_.back());
+    if (!started_) start_launches(phases_.back());
     runtime_.wait(time_left());
     BackendResult result;
+    // A live pipe's values the host has not read yet are the run's output.
+    for (HostStream drain : live_reads_) {
+      drain.count = UINT64_MAX;
+      drains_.push_back(drain);
+    }
     for (const HostStream& drain : drains_) {
       void* address = stream_address(drain.name, drain.value_bytes);
       std::vector<std::byte>& out = result.stream_outputs[drain.name];
@@ -270,6 +292,37 @@ class SdkThreadBackend final : public KernelBackend {
     return 4;
   }
 
+  bool write(const std::string& pipe, std::span<const std::byte> value) override {
+    const LivePipe& p = live_pipe(pipe, value.size());
+    return runtime_.channel(int(runtime::ChannelOpCode::write), p.address,
+                            const_cast<std::byte*>(value.data()), p.value_bytes, -1) != 0;
+  }
+  bool read(const std::string& pipe, std::span<std::byte> value) override {
+    const LivePipe& p = live_pipe(pipe, value.size());
+    return runtime_.host_read(p.address, value.data(), p.value_bytes) != 0;
+  }
+  void detach() override { runtime_.detach_host(); }
+  void give_up(const std::string& pipe, bool write) override {
+    runtime_.give_up(fmt::format("{} of host pipe {}", write ? "write" : "read", pipe));
+  }
+
+  struct LivePipe {
+    void* address = nullptr;
+    int value_bytes = 0;
+  };
+  const LivePipe& live_pipe(const std::string& name, size_t bytes) const {
+    const auto found = live_.find(name);
+    if (found == live_.end() || size_t(found->second.value_bytes) != bytes)
+      throw std::invalid_argument(
+          fmt::format("golden: no live host pipe {} of {}-byte values", name, bytes));
+    return found->second;
+  }
+
+  void start_autorun_kernels() {
+    for (const model::KernelInfo& k : native_->program.kernels)
+      if (k.autorun) start_autorun(k);
+  }
+
   std::shared_ptr<const model::SdkNative> native_;
   bool ir_;
   std::chrono::milliseconds timeout_;
@@ -278,6 +331,9 @@ class SdkThreadBackend final : public KernelBackend {
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::vector<HostStream> drains_;
   std::set<std::string> launched_;
+  std::map<std::string, LivePipe> live_;
+  std::vector<HostStream> live_reads_;
+  bool started_ = false;  // live_host_pipes() started the kernels
 };
 
 }  // namespace

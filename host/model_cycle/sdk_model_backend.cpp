@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "backends/host_pipe_mailbox.hpp"
 #include "backends/kernel_arguments.hpp"
 #include "cycle/cycle_sim.hpp"
 #include "cycle/timing_table.hpp"
@@ -66,7 +67,7 @@ class WordPacing {
   double free_at_ = 0;
 };
 
-class SdkModelBackend final : public KernelBackend {
+class SdkModelBackend final : public KernelBackend, private LiveHostPipes {
  public:
   SdkModelBackend(std::shared_ptr<const model::SdkNative> native, const SdkModelOptions& options)
       : native_(std::move(native)), options_(options) {
@@ -78,6 +79,13 @@ class SdkModelBackend final : public KernelBackend {
   }
 
   void bind_stream(const HostStream& stream) override { streams_.push_back(stream); }
+
+  // The calls go through the mailbox to the simulated host thread that serves them (serve_live).
+  LiveHostPipes* live_host_pipes() override {
+    for (const HostStream& s : streams_)
+      if (s.live) return this;
+    return nullptr;
+  }
 
   void launch(const KernelLaunch& launch) override {
     for (const KernelArg& arg : launch.args)
@@ -112,13 +120,19 @@ class SdkModelBackend final : public KernelBackend {
         invocations[unit]->first_group = unit;
         invocations[unit]->group_stride = invocations.size();
       }
-    phases_.back()[launch.queue].push_back({spans_.size(), std::move(invocations)});
+    phases_.back()[launch.queue].push_back(
+        {spans_.size(), std::move(invocations), launch.start_delay_us});
     spans_.emplace_back();
   }
 
   void barrier() override { phases_.emplace_back(); }
 
   BackendResult wait() override {
+    // However the run ends, the host's later pipe calls fail at once.
+    struct CloseMailbox {
+      HostPipeMailbox& mailbox;
+      ~CloseMailbox() { mailbox.close(); }
+    } closer{mailbox_};
     model::CycleSimOptions sim_options;
     sim_options.clock_mhz = options_.clock_mhz;
     sim_options.depth_overrides = options_.depths;
@@ -148,7 +162,8 @@ class SdkModelBackend final : public KernelBackend {
     }
     for (const HostStream& s : streams_)
       if (!io_channel(s.name))
-        sim.declare_host_pipe(pipe_token(s.name), s.name, host_pipe_depth, s.host_writes);
+        sim.declare_host_pipe(pipe_token(s.name), s.name,
+                              s.live && s.depth > 0 ? s.depth : host_pipe_depth, s.host_writes);
 
     BackendResult result;
     sim.run([&] {
@@ -159,9 +174,12 @@ class SdkModelBackend final : public KernelBackend {
             sim.launch_autorun(model::display_kernel_name(e->function), [fn] { fn(nullptr); });
           }
       const double word_cycles = options_.host_pipe_ns_per_word * sim.clock_mhz() / 1e3;
+      bool live = false;
       for (const HostStream& s : streams_) {
         void* address = stream_address(s.name);
-        if (s.host_writes) {
+        if (s.live) {
+          live = true;
+        } else if (s.host_writes) {
           sim.spawn_host([&sim, &s, address, word_cycles] {
             WordPacing pacing(word_cycles);
             for (size_t at = 0; at + size_t(s.value_bytes) <= s.input.size();
@@ -191,8 +209,26 @@ class SdkModelBackend final : public KernelBackend {
         }
       }
       start_phase(sim, 0);
+      if (live) {
+        double last_start_us = 0;
+        for (const Queues& phase : phases_)
+          for (const auto& [queue, launches] : phase)
+            for (const Launched& l : launches)
+              last_start_us = std::max(last_start_us, l.start_delay_us);
+        const auto first_cycle = uint64_t(std::llround(last_start_us * sim.clock_mhz())) + 1;
+        sim.spawn_host(
+            [this, &sim, word_cycles, first_cycle] { serve_live(sim, word_cycles, first_cycle); });
+      }
     });
     cycles_counter = nullptr;
+    // A live pipe's values the host has not read yet are the run's output.
+    for (const HostStream& s : streams_)
+      if (s.live && !s.host_writes)
+        while (const auto entry = sim.try_host_read(stream_address(s.name))) {
+          const auto* bytes = reinterpret_cast<const std::byte*>(entry->bytes);
+          result.stream_outputs[s.name].insert(result.stream_outputs[s.name].end(), bytes,
+                                               bytes + s.value_bytes);
+        }
     for (const model::ChannelStats& c : sim.channel_stats())
       result.channel_max_fill[c.name] = c.max_fill;
     result.warnings = sim.leftover_warnings();
@@ -209,6 +245,7 @@ class SdkModelBackend final : public KernelBackend {
   struct Launched {
     size_t span = 0;  // its index in spans_
     std::vector<std::unique_ptr<Invocation>> invocations;
+    double start_delay_us = 0;
   };
   using Queues = std::map<int, std::vector<Launched>>;
 
@@ -222,6 +259,8 @@ class SdkModelBackend final : public KernelBackend {
     for (auto& [queue, launches] : phase)
       sim.spawn_host([this, &sim, &launches = launches, remaining, index] {
         for (Launched& launched : launches) {
+          const auto start = uint64_t(std::llround(launched.start_delay_us * sim.clock_mhz()));
+          if (start > sim.now_cycles()) sim.wait_cycles(start - sim.now_cycles());
           spans_[launched.span].start_cycle = sim.now_cycles();
           for (auto& inv : launched.invocations)
             sim.launch(
@@ -231,6 +270,61 @@ class SdkModelBackend final : public KernelBackend {
         }
         if (--*remaining == 0) start_phase(sim, index + 1);
       });
+  }
+
+  // The simulated host thread of the live host pipes: each call of the host program, in the
+  // simulation's time, from `first_cycle` until the host detaches. A call that succeeds takes the
+  // pipe's time per value; one that gives up blocks for good, which the simulation reports as the
+  // deadlock.
+  void serve_live(model::CycleSim& sim, double word_cycles, uint64_t first_cycle) {
+    sim.wait_cycles(first_cycle);  // every launch is under way: the host's calls find them
+    WordPacing pacing(word_cycles);
+    for (;;) {
+      HostPipeMailbox::Call call = mailbox_.next();
+      HostPipeMailbox::Answer answer;
+      void* address = call.kind == HostPipeMailbox::Kind::detach ? nullptr : pipe_token(call.pipe);
+      switch (call.kind) {
+        case HostPipeMailbox::Kind::detach:
+          mailbox_.answer({true, {}});
+          return;
+        case HostPipeMailbox::Kind::give_up:
+          mailbox_.answer({true, {}});
+          if (call.write)
+            sim.host_write_bytes(address, call.bytes.data(), int(call.bytes.size()),
+                                 sim.now_cycles());
+          else
+            sim.host_read(address);
+          return;
+        case HostPipeMailbox::Kind::write:
+          answer.done = sim.host_write_unless_stuck(address, call.bytes.data(),
+                                                    int(call.bytes.size()), sim.now_cycles());
+          break;
+        case HostPipeMailbox::Kind::read:
+          if (const auto entry = sim.host_read_unless_stuck(address)) {
+            answer.done = true;
+            const auto* bytes = reinterpret_cast<const std::byte*>(entry->bytes);
+            answer.bytes.assign(bytes, bytes + call.bytes.size());
+          }
+          break;
+      }
+      if (answer.done) pacing.transfer(sim);
+      mailbox_.answer(std::move(answer));
+    }
+  }
+
+  bool write(const std::string& pipe, std::span<const std::byte> value) override {
+    return mailbox_.call({HostPipeMailbox::Kind::write, pipe, true, {value.begin(), value.end()}})
+        .done;
+  }
+  bool read(const std::string& pipe, std::span<std::byte> value) override {
+    HostPipeMailbox::Answer a = mailbox_.call(
+        {HostPipeMailbox::Kind::read, pipe, false, std::vector<std::byte>(value.size())});
+    if (a.done) std::copy(a.bytes.begin(), a.bytes.end(), value.begin());
+    return a.done;
+  }
+  void detach() override { mailbox_.call({HostPipeMailbox::Kind::detach, {}, false, {}}); }
+  void give_up(const std::string& pipe, bool write) override {
+    mailbox_.call({HostPipeMailbox::Kind::give_up, pipe, write, std::vector<std::byte>(4)});
   }
 
   void run(Invocation& inv) {
@@ -283,6 +377,7 @@ class SdkModelBackend final : public KernelBackend {
   std::vector<BackendResult::LaunchSpan> spans_;
   std::map<std::string, std::unique_ptr<int64_t>> pipe_tokens_;
   std::map<std::string, int> latency_;
+  HostPipeMailbox mailbox_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -70,6 +71,15 @@ struct _cl_mem {
   cl_uint map_count = 0;
   std::multimap<std::byte*, std::pair<size_t, cl_map_flags>> maps;  // mapped regions by pointer
   std::vector<std::pair<void (*)(cl_mem, void*), void*>> destructor_callbacks;
+  // A pipe (clCreatePipe) has no storage. With CL_MEM_HOST_WRITE_ONLY or _READ_ONLY it is a host
+  // pipe: bound to a kernel's intel_host_accessible pipe, the host writes or reads it value by
+  // value (clWritePipeIntelFPGA, clReadPipeIntelFPGA) while that kernel runs.
+  struct Pipe {
+    cl_uint packet_bytes = 0, max_packets = 0;
+    std::deque<std::vector<std::byte>> left;  // written by a run that ended before the host read
+    int unbound_calls = 0;                    // calls in a row that found no kernel bound to it
+  };
+  std::optional<Pipe> pipe;
 };
 
 struct _cl_program {

@@ -84,6 +84,7 @@ void DeviceSession::submit(int queue, Command command) {
   command.event->queued_ns = command.event->submit_ns =
       kind_ == DeviceKind::model ? uint64_t(device_ns_) : wall_ns();
   command.event->status = CL_SUBMITTED;
+  command.sequence = submitted_++;
   const bool idle = pending_.find(queue) == pending_.end() || pending_[queue].empty();
   if (idle && !command.launch && (ready(command) || failed(command))) {
     busy_ = true;
@@ -160,11 +161,10 @@ void DeviceSession::settle() {
   }
 }
 
-bool DeviceSession::run_kernel_batch() {
+DeviceSession::Batch DeviceSession::take_kernel_batch() {
   // The leading kernels of each queue whose wait lists have completed, all of one program,
   // taken off their queues (in order) before they run.
-  std::shared_ptr<BuiltProgram> program;
-  std::vector<std::pair<int, Command>> batch;
+  Batch batch;
   for (auto& [queue, commands] : pending_) {
     std::set<cl_event> earlier;  // this queue's kernels already in the batch (run before, in order)
     size_t taken = 0;
@@ -174,10 +174,10 @@ bool DeviceSession::run_kernel_batch() {
         return e->status == CL_COMPLETE || earlier.count(e);
       });
       if (!waits_done) break;
-      if (!program) program = c.program;
-      if (c.program != program) break;
+      if (!batch.program) batch.program = c.program;
+      if (c.program != batch.program) break;
       // The golden build runs a launch of several compute units only alone on its queue.
-      const model::KernelInfo* info = program->program().kernel(c.launch->kernel);
+      const model::KernelInfo* info = batch.program->program().kernel(c.launch->kernel);
       const bool several_units = info && info->total_compute_units() > 1;
       if (kind_ == DeviceKind::golden && several_units && taken > 0) break;
       earlier.insert(c.event);
@@ -185,32 +185,43 @@ bool DeviceSession::run_kernel_batch() {
       if (kind_ == DeviceKind::golden && several_units) break;
     }
     for (size_t i = 0; i < taken; ++i) {
-      batch.emplace_back(queue, std::move(commands.front()));
+      batch.commands.emplace_back(queue, std::move(commands.front()));
       commands.pop_front();
     }
   }
-  if (batch.empty()) return false;
+  return batch;
+}
 
-  const uint64_t wall_start = wall_ns();
-  BackendResult result;
+std::unique_ptr<KernelBackend> DeviceSession::make_backend(BuiltProgram& program) {
+  const std::shared_ptr<const model::SdkNative> native = program.native(kind_);
+  if (kind_ == DeviceKind::golden) return make_sdk_thread_backend(native, golden_timeout());
+  SdkModelOptions options;
+  options.host_pipe_ns_per_word = board_["host_pipe_ns_per_word"];
+  return make_sdk_model_backend(native, options);
+}
+
+void DeviceSession::launch_batch(KernelBackend& backend, Batch& batch) {
+  // The model device launches a run's kernels one after another in the host's order, each after
+  // the board's launch time, as `threefold run --target model` times a host's launches.
+  std::vector<uint64_t> order;
+  for (const auto& [queue, command] : batch.commands) order.push_back(command.sequence);
+  std::sort(order.begin(), order.end());
+  for (auto& [queue, command] : batch.commands) {
+    command.event->status = CL_RUNNING;
+    KernelLaunch launch = *command.launch;
+    launch.queue = queue;
+    if (kind_ == DeviceKind::model) {
+      const auto rank =
+          std::lower_bound(order.begin(), order.end(), command.sequence) - order.begin();
+      launch.start_delay_us = double(rank + 1) * board_["kernel_launch_us"];
+    }
+    backend.launch(launch);
+  }
+}
+
+void DeviceSession::end_with(std::exception_ptr error) {
   try {
-    std::unique_ptr<KernelBackend> backend;
-    const std::shared_ptr<const model::SdkNative> native = program->native(kind_);
-    if (kind_ == DeviceKind::golden) {
-      backend = make_sdk_thread_backend(native, golden_timeout());
-    } else {
-      SdkModelOptions options;
-      options.host_pipe_ns_per_word = board_["host_pipe_ns_per_word"];
-      backend = make_sdk_model_backend(native, options);
-    }
-    for (auto& [queue, command] : batch) {
-      command.event->status = CL_RUNNING;
-      KernelLaunch launch = *command.launch;
-      launch.queue = queue;
-      backend->launch(launch);
-    }
-    std::lock_guard lock(run_mutex());
-    result = backend->wait();
+    std::rethrow_exception(error);
   } catch (const model::DeadlockError& e) {
     end_program("DEADLOCK", e.what(), deadlock_status);
   } catch (const runtime::DeadlockError& e) {
@@ -222,24 +233,59 @@ bool DeviceSession::run_kernel_batch() {
   } catch (const std::exception& e) {
     end_program("ERROR", std::string(e.what()) + "\n", error_status);
   }
+  end_program("ERROR", "an unknown exception\n", error_status);
+}
+
+bool DeviceSession::run_kernel_batch() {
+  Batch batch = take_kernel_batch();
+  if (batch.commands.empty()) return false;
+  const uint64_t wall_start = wall_ns();
+  BackendResult result;
+  try {
+    std::unique_ptr<KernelBackend> backend = make_backend(*batch.program);
+    launch_batch(*backend, batch);
+    std::lock_guard lock(run_mutex());
+    result = backend->wait();
+  } catch (...) {
+    end_with(std::current_exception());
+  }
+  account_batch(batch, result, wall_start);
+  return true;
+}
+
+void DeviceSession::account_batch(Batch& batch, const BackendResult& result, uint64_t wall_start) {
   const uint64_t wall_end = wall_ns();
   ++kernel_runs_;
-  kernel_launches_ += batch.size();
+  kernel_launches_ += batch.commands.size();
   for (const std::string& w : result.warnings) warnings_.push_back(w);
 
-  std::vector<std::pair<uint64_t, uint64_t>> spans(batch.size(), {wall_start, wall_end});
+  std::vector<std::pair<uint64_t, uint64_t>> spans(batch.commands.size(), {wall_start, wall_end});
   if (kind_ == DeviceKind::model) {
+    // The run's cycles count from its start: the first kernel starts one launch time in, the
+    // others a launch time after each other (launch_batch), overlapping the kernels before.
     clock_mhz_ = result.clock_mhz;
-    const double launch_ns = board_["kernel_launch_us"] * 1e3;
-    const double start_ns = device_ns_ + launch_ns;
+    const double start_ns = device_ns_;
     const double ns_per_cycle = 1e3 / result.clock_mhz;
-    for (size_t i = 0; i < batch.size() && i < result.launch_spans.size(); ++i)
+    for (size_t i = 0; i < batch.commands.size() && i < result.launch_spans.size(); ++i)
       spans[i] = {uint64_t(start_ns + double(result.launch_spans[i].start_cycle) * ns_per_cycle),
                   uint64_t(start_ns + double(result.launch_spans[i].end_cycle) * ns_per_cycle)};
-    launch_overhead_ns_ += launch_ns;
-    kernel_ns_ += double(result.cycles) * ns_per_cycle;
+    // The report's kernel time is the time some kernel of the run ran (the union of their
+    // spans); the rest of the run is launch overhead.
+    std::vector<BackendResult::LaunchSpan> by_start = result.launch_spans;
+    std::sort(by_start.begin(), by_start.end(),
+              [](const auto& a, const auto& b) { return a.start_cycle < b.start_cycle; });
+    uint64_t busy_cycles = 0, covered_to = 0;
+    for (const BackendResult::LaunchSpan& span : by_start) {
+      const uint64_t from = std::max(span.start_cycle, covered_to);
+      if (span.end_cycle > from) busy_cycles += span.end_cycle - from;
+      covered_to = std::max(covered_to, span.end_cycle);
+    }
+    const double run_ns = double(result.cycles) * ns_per_cycle;
+    const double busy_ns = std::min(run_ns, double(busy_cycles) * ns_per_cycle);
+    kernel_ns_ += busy_ns;
+    launch_overhead_ns_ += run_ns - busy_ns;
     kernel_cycles_ += result.cycles;
-    device_ns_ = start_ns + double(result.cycles) * ns_per_cycle;
+    device_ns_ = start_ns + run_ns;
     for (const model::KernelStats& k : result.kernel_stats) {
       model::KernelStats& total = kernel_stats_[k.name];
       total.name = k.name;
@@ -257,13 +303,121 @@ bool DeviceSession::run_kernel_batch() {
       total.max_fill = std::max(total.max_fill, c.max_fill);
     }
   }
-  for (size_t i = 0; i < batch.size(); ++i)
-    complete(batch[i].second, spans[i].first, spans[i].second);
-  return true;
+  for (size_t i = 0; i < batch.commands.size(); ++i)
+    complete(batch.commands[i].second, spans[i].first, spans[i].second);
 }
 
-bool DeviceSession::step() {
-  busy_ = true;
+bool DeviceSession::uses_host_pipe(cl_mem pipe) const {
+  if (live_ && live_->streams.count(pipe)) return true;
+  for (const auto& [queue, commands] : pending_)
+    for (const Command& c : commands)
+      if (c.host_pipes.count(pipe)) return true;
+  return false;
+}
+
+bool DeviceSession::start_live_batch(cl_mem pipe) {
+  // Whatever must run before the pipe's kernel can start runs first, as a wait would run it.
+  for (;;) {
+    const bool host_work = run_ready_host_commands();
+    Batch batch = take_kernel_batch();
+    const bool holds_pipe =
+        std::any_of(batch.commands.begin(), batch.commands.end(),
+                    [&](const auto& c) { return c.second.host_pipes.count(pipe); });
+    if (!holds_pipe) {
+      if (batch.commands.empty()) return false;
+      // Not yet: the kernels before it run now (their pipes, if any, without the host).
+      for (auto it = batch.commands.rbegin(); it != batch.commands.rend(); ++it)
+        pending_[it->first].push_front(std::move(it->second));
+      if (!run_kernel_batch() && !host_work) return false;
+      continue;
+    }
+    auto live = std::make_unique<LiveBatch>();
+    live->wall_start = wall_ns();
+    try {
+      live->backend = make_backend(*batch.program);
+      for (const auto& [queue, command] : batch.commands)
+        for (const auto& [mem, name] : command.host_pipes) {
+          live->streams[mem] = name;
+          HostStream stream;
+          stream.name = name;
+          stream.host_writes = mem->flags & CL_MEM_HOST_WRITE_ONLY;
+          stream.value_bytes = int(mem->pipe->packet_bytes);
+          stream.live = true;
+          stream.depth = int(mem->pipe->max_packets);
+          live->backend->bind_stream(stream);
+        }
+      launch_batch(*live->backend, batch);
+      live->pipes = live->backend->live_host_pipes();
+      if (!live->pipes) throw std::logic_error("the build serves no live host pipes");
+    } catch (...) {
+      end_with(std::current_exception());
+    }
+    live->batch = std::move(batch);
+    LiveBatch* l = live.get();
+    l->thread = std::thread([l] {
+      std::lock_guard lock(run_mutex());
+      try {
+        l->result = l->backend->wait();
+      } catch (...) {
+        l->error = std::current_exception();
+      }
+    });
+    live_ = std::move(live);
+    return true;
+  }
+}
+
+void DeviceSession::finish_live_batch() {
+  std::unique_ptr<LiveBatch> live = std::move(live_);
+  live->pipes->detach();
+  live->thread.join();
+  if (live->error) end_with(live->error);
+  // What the host did not read stays in its pipe for a later call.
+  for (const auto& [mem, name] : live->streams) {
+    const auto out = live->result.stream_outputs.find(name);
+    if (out == live->result.stream_outputs.end() || !mem->pipe) continue;
+    const size_t bytes = mem->pipe->packet_bytes;
+    for (size_t at = 0; at + bytes <= out->second.size(); at += bytes)
+      mem->pipe->left.emplace_back(out->second.begin() + std::ptrdiff_t(at),
+                                   out->second.begin() + std::ptrdiff_t(at + bytes));
+  }
+  account_batch(live->batch, live->result, live->wall_start);
+}
+
+cl_int DeviceSession::host_pipe_call(cl_mem pipe, std::span<std::byte> value, bool write) {
+  if (live_ && !live_->streams.count(pipe)) {  // another run's pipe: that run is over for the host
+    busy_ = true;
+    finish_live_batch();
+    busy_ = false;
+    settle();
+  }
+  if (!live_) {
+    busy_ = true;
+    const bool started = start_live_batch(pipe);
+    busy_ = false;
+    settle();
+    if (!started) return write ? CL_PIPE_FULL : CL_PIPE_EMPTY;
+  }
+  LiveBatch& live = *live_;
+  const std::string& stream = live.streams.at(pipe);
+  const bool done = write ? live.pipes->write(stream, value) : live.pipes->read(stream, value);
+  if (done) {
+    live.stuck_calls = 0;
+    return CL_SUCCESS;
+  }
+  if (++live.stuck_calls >= stuck_host_pipe_calls) {
+    live.pipes->give_up(stream, write);
+    busy_ = true;
+    finish_live_batch();  // ends the program with the deadlock report
+    end_program("DEADLOCK",
+                fmt::format("the host {} host pipe {} in vain while every kernel waits\n",
+                            write ? "writes" : "reads", stream),
+                deadlock_status);
+  }
+  return write ? CL_PIPE_FULL : CL_PIPE_EMPTY;
+}
+
+bool DeviceSession::run_ready_host_commands() {
   bool progress = false;
   for (auto& [queue, commands] : pending_)
     while (!commands.empty() &&
@@ -276,6 +430,18 @@ bool DeviceSession::step() {
         run_host_command(command);
       progress = true;
     }
+  return progress;
+}
+
+bool DeviceSession::step() {
+  busy_ = true;
+  bool progress = false;
+  // The host waits for something: it takes no further part in a live run, which ends now.
+  if (live_) {
+    finish_live_batch();
+    progress = true;
+  }
+  if (run_ready_host_commands()) progress = true;
   if (run_kernel_batch()) progress = true;
   // An out-of-order queue's commands each had a queue of their own.
   std::erase_if(pending_, [](const auto& queue) { return queue.second.empty(); });
@@ -285,8 +451,8 @@ bool DeviceSession::step() {
 }
 
 bool DeviceSession::idle() const {
-  return std::all_of(pending_.begin(), pending_.end(),
-                     [](const auto& queue) { return queue.second.empty(); });
+  return !live_ && std::all_of(pending_.begin(), pending_.end(),
+                               [](const auto& queue) { return queue.second.empty(); });
 }
 
 bool DeviceSession::run_until(const std::function<bool()>& done, bool must) {

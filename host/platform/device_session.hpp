@@ -4,12 +4,14 @@
 // runs when the host needs a result (clFinish, a blocking transfer or map, clWaitForEvents, an
 // event's status), together with every kernel enqueued on any queue by then, so kernels that
 // talk over channels run side by side whatever the order they were enqueued in. Transfers and
-// fills run as soon as every command before them on their queue has ended.
+// fills run as soon as every command before them on their queue has ended. A host pipe call
+// starts its kernel's run live instead (host_pipe_call).
 //
 // The model device keeps the board's time: a transfer takes the board profile's PCIe latency
 // plus its bytes at the PCIe bandwidth, a run of kernels its modelled cycles at the estimated
-// fmax after one kernel-launch overhead; commands are placed one after another on the device's
-// timeline (transfers do not overlap kernels), and events' profiling times are that timeline's.
+// fmax, its kernels launched one kernel-launch time after another; commands are placed one after
+// another on the device's timeline (transfers do not overlap kernels), and events' profiling times
+// are that timeline's.
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -17,7 +19,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "backends/kernel_backend.hpp"
@@ -67,6 +71,8 @@ struct Command {
   std::function<void()> host_action;
   uint64_t bytes_to_device = 0, bytes_from_device = 0;  // what the host action moves over PCIe
   std::vector<cl_mem> retained;                         // held (hold_mem) until it has run
+  std::map<cl_mem, std::string> host_pipes;             // a launch's: the parameter of each
+  uint64_t sequence = 0;                                // the session's count when submitted
   // A marker or barrier: no work; with `waits_for_earlier` it waits for every earlier command of
   // its queue, with `holds_later` every later one waits for it (what matters out of order).
   bool barrier = false;
@@ -91,14 +97,50 @@ class DeviceSession {
   int new_queue() { return next_queue_++; }
   void finish_report();  // once: prints (and writes $THREEFOLD_REPORT) what the device did
 
+  // The host pipe calls (host_pipe_api.cpp). A call on a pipe whose kernel is enqueued starts
+  // that kernel's run live: its kernels run on a thread of their own while the host calls,
+  // until the host waits for anything else (then the host takes no further part in the run). A
+  // call fails only when the kernels can go no further without the host; a host that fails
+  // `stuck_host_pipe_calls` times in a row while they cannot is deadlocked with them: the
+  // program ends with the report.
+  static constexpr int stuck_host_pipe_calls = 1000;
+  bool uses_host_pipe(cl_mem pipe) const;
+  cl_int host_pipe_call(cl_mem pipe, std::span<std::byte> value, bool write);
+
  private:
+  // The leading kernels of every queue that can start now, all of one program.
+  struct Batch {
+    std::shared_ptr<BuiltProgram> program;
+    std::vector<std::pair<int, Command>> commands;  // with their queues
+  };
+  // A batch running on its own thread while the host calls its host pipes.
+  struct LiveBatch {
+    Batch batch;
+    std::unique_ptr<KernelBackend> backend;
+    LiveHostPipes* pipes = nullptr;
+    std::map<cl_mem, std::string> streams;  // each host pipe's stream (its parameter)
+    std::thread thread;
+    BackendResult result;
+    std::exception_ptr error;
+    uint64_t wall_start = 0;
+    int stuck_calls = 0;
+  };
   bool ready(const Command& command) const;
   bool failed(const Command& command) const;  // a wait has a negative status
   void fail(Command& command);
   bool idle() const;
   void run_host_command(Command& command);
+  bool run_ready_host_commands();
+  Batch take_kernel_batch();
+  std::unique_ptr<KernelBackend> make_backend(BuiltProgram& program);
+  void launch_batch(KernelBackend& backend, Batch& batch);
   // Runs, as one run of a build, the leading kernels of every queue that can start now.
   bool run_kernel_batch();
+  // The run has ended: its events completed and timed, its figures added to the report.
+  void account_batch(Batch& batch, const BackendResult& result, uint64_t wall_start);
+  [[noreturn]] void end_with(std::exception_ptr error);
+  bool start_live_batch(cl_mem pipe);  // false: no batch holding it can start now
+  void finish_live_batch();
   void complete(Command& command, uint64_t start_ns, uint64_t end_ns, cl_int status = CL_COMPLETE);
   void settle();  // the deferred callbacks and releases, once the session is consistent
   uint64_t wall_ns() const;
@@ -106,7 +148,9 @@ class DeviceSession {
   DeviceKind kind_;
   std::string context_name_;
   std::map<int, std::deque<Command>> pending_;
+  std::unique_ptr<LiveBatch> live_;
   int next_queue_ = 1 << 20;
+  uint64_t submitted_ = 0;
   bool reported_ = false;
   bool busy_ = false;           // inside a step: releases and callbacks wait (settle)
   bool report_wanted_ = false;  // the context ended during a step

@@ -87,6 +87,7 @@ cl_icd_dispatch make_table() {
   install_memory_api(table);
   install_program_api(table);
   install_enqueue_api(table);
+  install_host_pipe_api(table);
   return table;
 }
 

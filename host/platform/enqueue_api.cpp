@@ -176,6 +176,7 @@ cl_int enqueue_launch(cl_command_queue q, cl_kernel k, cl_uint dims, const size_
     if (arg.mem) {
       hold_mem(arg.mem);
       command.retained.push_back(arg.mem);
+      if (arg.arg.kind == KernelArg::Kind::host_pipe) command.host_pipes[arg.mem] = arg.arg.name;
     }
   }
   command.program = k->program->built;

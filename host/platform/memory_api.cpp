@@ -76,7 +76,8 @@ cl_int CL_API_CALL get_mem_info(cl_mem m, cl_mem_info name, size_t size, void* v
   if (!alive(m)) return CL_INVALID_MEM_OBJECT;
   switch (name) {
     case CL_MEM_TYPE:
-      return answer_value<cl_mem_object_type>(size, value, size_ret, CL_MEM_OBJECT_BUFFER);
+      return answer_value<cl_mem_object_type>(size, value, size_ret,
+                                              m->pipe ? CL_MEM_OBJECT_PIPE : CL_MEM_OBJECT_BUFFER);
     case CL_MEM_FLAGS:
       return answer_value<cl_mem_flags>(size, value, size_ret, m->flags);
     case CL_MEM_SIZE:
@@ -110,7 +111,7 @@ cl_int CL_API_CALL set_destructor_callback(cl_mem m, void(CL_CALLBACK* notify)(c
 // The checks of a transfer between the host and part of a buffer.
 cl_int check_region(cl_command_queue q, cl_mem m, size_t offset, size_t bytes) {
   if (!alive(q)) return CL_INVALID_COMMAND_QUEUE;
-  if (!alive(m)) return CL_INVALID_MEM_OBJECT;
+  if (!alive(m) || m->pipe) return CL_INVALID_MEM_OBJECT;
   if (m->context != q->context) return CL_INVALID_CONTEXT;
   if (offset > m->size_bytes || bytes > m->size_bytes - offset) return CL_INVALID_VALUE;
   return CL_SUCCESS;
@@ -236,7 +237,7 @@ cl_int CL_API_CALL enqueue_unmap(cl_command_queue q, cl_mem m, void* mapped, cl_
                                  const cl_event* waits, cl_event* event) {
   std::lock_guard lock(api_mutex());
   if (!alive(q)) return CL_INVALID_COMMAND_QUEUE;
-  if (!alive(m)) return CL_INVALID_MEM_OBJECT;
+  if (!alive(m) || m->pipe) return CL_INVALID_MEM_OBJECT;
   if (m->context != q->context) return CL_INVALID_CONTEXT;
   const auto region = m->maps.find(static_cast<std::byte*>(mapped));
   if (region == m->maps.end()) return CL_INVALID_VALUE;  // not a pointer a map of m returned

@@ -12,6 +12,15 @@
 #include <CL/cl_ext.h>
 #include <CL/cl_icd.h>
 
+// The SDK's host pipe extension (cl_intel_fpga_host_pipe), which Khronos's headers lack: its
+// error codes as the SDK's CL/cl_ext_intelfpga.h defines them.
+#ifndef CL_PIPE_FULL
+#define CL_PIPE_FULL -1111
+#endif
+#ifndef CL_PIPE_EMPTY
+#define CL_PIPE_EMPTY -1112
+#endif
+
 namespace threefold::platform {
 
 // The platform's one dispatch table, filled on first use (dispatch_table.cpp).

@@ -231,8 +231,9 @@ void* extension_function(const char* name) {
   // ocl-icd asks for this one by name before it trusts the platform's dispatch table.
   if (std::strcmp(name, "clGetPlatformInfo") == 0)
     return reinterpret_cast<void*>(&get_platform_info);
-  // Asked for but not here (the SDK's host-pipe functions, say): NULL, as the API says, and a
-  // note of which one, once.
+  if (void* function = host_pipe_extension_function(name)) return function;
+  // Asked for but not here (the SDK's clMapHostPipeIntelFPGA, say): NULL, as the API says, and
+  // a note of which one, once.
   static std::mutex mutex;
   static std::set<std::string> said;
   std::lock_guard lock(mutex);

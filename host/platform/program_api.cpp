@@ -329,7 +329,7 @@ cl_int CL_API_CALL set_kernel_arg(cl_kernel k, cl_uint index, size_t size, const
     case Kind::constant_pointer: {
       if (size != sizeof(cl_mem)) return CL_INVALID_ARG_SIZE;
       cl_mem m = value ? *static_cast<const cl_mem*>(value) : nullptr;
-      if (m && !alive(m)) return CL_INVALID_MEM_OBJECT;
+      if (m && (!alive(m) || m->pipe)) return CL_INVALID_MEM_OBJECT;
       if (m && m->context != k->program->context) return CL_INVALID_MEM_OBJECT;
       arg.arg.kind = KernelArg::Kind::buffer;
       arg.arg.name = param.name;
@@ -353,12 +353,29 @@ cl_int CL_API_CALL set_kernel_arg(cl_kernel k, cl_uint index, size_t size, const
       arg.arg.value.assign(static_cast<const std::byte*>(value),
                            static_cast<const std::byte*>(value) + size);
       break;
-    case Kind::pipe:
-      fmt::print(stderr,
-                 "threefold platform: {}: parameter {} ('{}') is a pipe; host pipes through the "
-                 "threefold platform are not supported yet\n",
-                 k->info->name, index, param.name);
-      return CL_INVALID_ARG_VALUE;
+    case Kind::pipe: {
+      if (size != sizeof(cl_mem)) return CL_INVALID_ARG_SIZE;
+      cl_mem m = value ? *static_cast<const cl_mem*>(value) : nullptr;
+      if (!m || !alive(m) || !m->pipe || m->context != k->program->context)
+        return CL_INVALID_MEM_OBJECT;
+      // The SDK binds only host pipes from the host; a kernel-to-kernel pipe is a channel.
+      const cl_mem_flags wanted =
+          param.read_only_pipe ? CL_MEM_HOST_WRITE_ONLY : CL_MEM_HOST_READ_ONLY;
+      if (!param.host_pipe || !(m->flags & wanted) ||
+          m->pipe->packet_bytes != param.pointee_bytes) {
+        fmt::print(stderr,
+                   "threefold platform: {}: parameter {} ('{}', {}) takes a host pipe created "
+                   "with {} and {}-byte packets\n",
+                   k->info->name, index, param.name, param.type,
+                   param.read_only_pipe ? "CL_MEM_HOST_WRITE_ONLY" : "CL_MEM_HOST_READ_ONLY",
+                   param.pointee_bytes);
+        return CL_INVALID_ARG_VALUE;
+      }
+      arg.arg.kind = KernelArg::Kind::host_pipe;
+      arg.arg.name = param.name;
+      arg.mem = m;
+      break;
+    }
   }
   k->args[index] = std::move(arg);
   return CL_SUCCESS;
@@ -435,7 +452,8 @@ cl_int CL_API_CALL get_kernel_arg_info(cl_kernel k, cl_uint index, cl_kernel_arg
     case CL_KERNEL_ARG_ADDRESS_QUALIFIER:
       return answer_value<cl_kernel_arg_address_qualifier>(
           size, value, size_ret,
-          param.kind == Kind::global_pointer     ? CL_KERNEL_ARG_ADDRESS_GLOBAL
+          param.kind == Kind::global_pointer || param.kind == Kind::pipe
+              ? CL_KERNEL_ARG_ADDRESS_GLOBAL  // OpenCL 2.0: a pipe is a global memory object
           : param.kind == Kind::constant_pointer ? CL_KERNEL_ARG_ADDRESS_CONSTANT
           : param.kind == Kind::local_pointer    ? CL_KERNEL_ARG_ADDRESS_LOCAL
                                                  : CL_KERNEL_ARG_ADDRESS_PRIVATE);
@@ -447,6 +465,7 @@ cl_int CL_API_CALL get_kernel_arg_info(cl_kernel k, cl_uint index, cl_kernel_arg
       if (param.type.find("const") != std::string::npos) q |= CL_KERNEL_ARG_TYPE_CONST;
       if (param.type.find("restrict") != std::string::npos) q |= CL_KERNEL_ARG_TYPE_RESTRICT;
       if (param.type.find("volatile") != std::string::npos) q |= CL_KERNEL_ARG_TYPE_VOLATILE;
+      if (param.kind == Kind::pipe) q |= CL_KERNEL_ARG_TYPE_PIPE;
       return answer_value<cl_kernel_arg_type_qualifier>(size, value, size_ret, q);
     }
     default:

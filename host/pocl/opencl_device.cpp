@@ -28,7 +28,14 @@ OpenClDevice::OpenClDevice() {
   std::vector<cl_platform_id> ids(platforms);
   cl_check(clGetPlatformIDs(platforms, ids.data(), nullptr), "clGetPlatformIDs");
   for (cl_platform_id platform : ids) {
-    if (clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 1, &device_, nullptr) == CL_SUCCESS) break;
+    if (clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 1, &device_, nullptr) != CL_SUCCESS) continue;
+    read_host_pipe_ = reinterpret_cast<ReadPipeFn>(
+        clGetExtensionFunctionAddressForPlatform(platform, "clReadPipeIntelFPGA"));
+    write_host_pipe_ = reinterpret_cast<WritePipeFn>(
+        clGetExtensionFunctionAddressForPlatform(platform, "clWritePipeIntelFPGA"));
+    if (!read_host_pipe_ || !write_host_pipe_)
+      read_host_pipe_ = nullptr, write_host_pipe_ = nullptr;
+    break;
   }
   if (!device_) throw OpenClError("clGetDeviceIDs", CL_DEVICE_NOT_FOUND);
   char name[256] = {};
@@ -73,6 +80,15 @@ ClBuffer OpenClDevice::make_buffer(size_t bytes, cl_mem_flags flags) const {
   ClBuffer buffer(clCreateBuffer(context(), flags, std::max<size_t>(bytes, 16), nullptr, &status));
   cl_check(status, "clCreateBuffer");
   return buffer;
+}
+
+ClBuffer OpenClDevice::make_host_pipe(bool host_writes, size_t bytes, int depth) const {
+  cl_int status;
+  ClBuffer pipe(clCreatePipe(context(),
+                             host_writes ? CL_MEM_HOST_WRITE_ONLY : CL_MEM_HOST_READ_ONLY,
+                             cl_uint(bytes), cl_uint(depth), nullptr, &status));
+  cl_check(status, "clCreatePipe");
+  return pipe;
 }
 
 void enqueue_task(cl_command_queue queue, cl_kernel kernel) {

@@ -36,6 +36,9 @@ using ClBuffer = ClHandle<cl_mem, clReleaseMemObject>;
 using ClQueue = ClHandle<cl_command_queue, clReleaseCommandQueue>;
 using ClContext = ClHandle<cl_context, clReleaseContext>;
 
+// The host pipe calls' codes (the SDK's CL/cl_ext_intelfpga.h: CL_PIPE_FULL, CL_PIPE_EMPTY).
+inline constexpr cl_int host_pipe_full = -1111, host_pipe_empty = -1112;
+
 class OpenClDevice {
  public:
   // PoCL reads its settings at start-up: before the first call, this sets
@@ -49,6 +52,15 @@ class OpenClDevice {
   // Worker threads: how many single-work-item kernels can run at the same time.
   int compute_units() const { return compute_units_; }
 
+  // The SDK's host pipe functions (cl_intel_fpga_host_pipe) where the platform has them (the
+  // Intel FPGA SDK's, the threefold platform), else nullptr: PoCL has none.
+  using ReadPipeFn = cl_int(CL_API_CALL*)(cl_mem pipe, void* ptr);
+  using WritePipeFn = cl_int(CL_API_CALL*)(cl_mem pipe, const void* ptr);
+  ReadPipeFn read_host_pipe() const { return read_host_pipe_; }
+  WritePipeFn write_host_pipe() const { return write_host_pipe_; }
+  // A host pipe of `depth` values of `bytes` each, the host reading (or writing) it.
+  ClBuffer make_host_pipe(bool host_writes, size_t bytes, int depth) const;
+
   // Builds (once) and returns the program; throws with the build log on failure.
   cl_program program(const std::string& source, const std::string& options);
   ClQueue make_queue() const;
@@ -60,6 +72,8 @@ class OpenClDevice {
   ClContext context_;
   std::string name_;
   int compute_units_ = 1;
+  ReadPipeFn read_host_pipe_ = nullptr;
+  WritePipeFn write_host_pipe_ = nullptr;
   std::map<std::string, ClProgram> programs_;
 };
 

@@ -51,6 +51,7 @@ std::vector<std::byte> handle_bytes(cl_mem memory) {
 struct Param {
   std::string name;
   cl_kernel_arg_address_qualifier address;  // private: a value; global, constant: a buffer
+  bool pipe = false;                        // an OpenCL pipe (the SDK's host pipes)
 };
 
 // Host pipe X at parameter i: hls.h expands HOST_PIPE_IN/OUT to X_slots, X_ctl, X_capacity.
@@ -70,6 +71,14 @@ class PoclBackend final : public KernelBackend {
   void bind_stream(const HostStream& stream) override {
     if (object_)  // the bound pipes decide concurrency, hence the program's ring defines
       throw std::logic_error(fmt::format("pocl: host pipe {} bound after a launch", stream.name));
+    if (sdk_host_pipes()) {  // the platform's own host pipes carry any value size
+      Stream& s = streams_[stream.name] = Stream();
+      s.stream = stream;
+      s.pending = stream.input;
+      s.sdk_pipe = device_.make_host_pipe(stream.host_writes, size_t(stream.value_bytes),
+                                          int(define_int(program_.defines, "HOST_PIPE_DEPTH", 64)));
+      return;
+    }
     if (stream.value_bytes != 16)
       throw std::invalid_argument(fmt::format(
           "pocl: host pipe {} has {}-byte values; the PoCL pipe ends carry int4 (16 bytes)",
@@ -122,6 +131,8 @@ class PoclBackend final : public KernelBackend {
   }
 
   std::string execution_mode() const override {
+    if (sdk_host_pipes() && !streams_.empty())
+      return fmt::format("{}, its own host pipes (cl_intel_fpga_host_pipe)", device_.name());
     if (needed() == 1) return fmt::format("PoCL on {}, one kernel per invocation", device_.name());
     if (concurrent())
       return fmt::format(
@@ -160,10 +171,17 @@ class PoclBackend final : public KernelBackend {
     std::vector<std::byte> pending;  // written by the host, not fed yet
     std::vector<std::byte> drained;  // read from the device
     size_t read_at = 0;
+    size_t written = 0;             // the platform's host pipe: bytes of `pending` written so far
     ClBuffer slots, ctl, endpoint;  // a run's ring; the feeder's or drain's buffer
     int capacity = 0;
     uint64_t values = 0;
+    ClBuffer sdk_pipe;   // the platform's host pipe, where it has them
+    bool ended = false;  // a drain of the platform's pipe has read the end packet
   };
+
+  // A platform with the SDK's host pipe functions builds the kernels' host pipes as such: no
+  // ring emulation, no feeder or drain kernels (host_pipe_endpoints.cl).
+  bool sdk_host_pipes() const { return device_.read_host_pipe() != nullptr; }
 
   void add_launch(const KernelLaunch& launch) {
     build();
@@ -176,7 +194,11 @@ class PoclBackend final : public KernelBackend {
     size_t next = 0;
     for (size_t i = 0; i < kernel.params.size(); ++i) {
       const Param& param = kernel.params[i];
-      Setting setting{cl_uint(i), {}, 0, host_pipe_at(kernel.params, i)};
+      Setting setting{
+          cl_uint(i),
+          {},
+          0,
+          sdk_host_pipes() ? (param.pipe ? param.name : "") : host_pipe_at(kernel.params, i)};
       if (param.name == "tf_channels") {
         setting.bytes = handle_bytes(channels());
         pending.settings.push_back(std::move(setting));
@@ -198,7 +220,7 @@ class PoclBackend final : public KernelBackend {
                                       label(arg.kind, arg.name)));
       if (wanted == Kind::host_pipe) {
         stream(setting.pipe);  // bound?
-        i += 2;
+        if (!sdk_host_pipes()) i += 2;
       } else if (wanted == Kind::buffer) {
         setting.bytes = handle_bytes(device_buffer(arg, pending.queue));
       } else if (wanted == Kind::value) {
@@ -261,12 +283,15 @@ class PoclBackend final : public KernelBackend {
     for (cl_uint i = 0; i < count; ++i) {
       char text[256] = {};
       cl_kernel_arg_address_qualifier address = 0;
+      cl_kernel_arg_type_qualifier type = 0;
       cl_check(clGetKernelArgInfo(k, i, CL_KERNEL_ARG_NAME, sizeof text - 1, text, nullptr),
                "clGetKernelArgInfo");
       cl_check(clGetKernelArgInfo(k, i, CL_KERNEL_ARG_ADDRESS_QUALIFIER, sizeof address, &address,
                                   nullptr),
                "clGetKernelArgInfo");
-      kernel.params.push_back({text, address});
+      cl_check(clGetKernelArgInfo(k, i, CL_KERNEL_ARG_TYPE_QUALIFIER, sizeof type, &type, nullptr),
+               "clGetKernelArgInfo");
+      kernel.params.push_back({text, address, (type & CL_KERNEL_ARG_TYPE_PIPE) != 0});
     }
     return kernels_.emplace(name, std::move(kernel)).first->second;
   }
@@ -319,6 +344,10 @@ class PoclBackend final : public KernelBackend {
       return clSetKernelArg(kernel, s.index, s.bytes.empty() ? s.local : s.bytes.size(),
                             s.bytes.empty() ? nullptr : s.bytes.data());
     const Stream& p = streams_.at(s.pipe);
+    if (sdk_host_pipes()) {
+      const cl_mem pipe = p.sdk_pipe.get();
+      return clSetKernelArg(kernel, s.index, sizeof pipe, &pipe);
+    }
     const cl_mem slots = p.slots.get(), ctl = p.ctl.get();
     cl_int status = clSetKernelArg(kernel, s.index, sizeof slots, &slots);
     if (status == CL_SUCCESS) status = clSetKernelArg(kernel, s.index + 1, sizeof ctl, &ctl);
@@ -341,12 +370,13 @@ class PoclBackend final : public KernelBackend {
                "clEnqueueNDRangeKernel");
     }
     // Sequential: each kernel ends before the next starts, so rings must hold a whole run.
-    if (!concurrent()) cl_check(clFinish(q), "clFinish");
+    if (!concurrent() && !sdk_host_pipes()) cl_check(clFinish(q), "clFinish");
   }
 
   // The deferred launches, now that the host's values are known: feeders, kernels, drains.
   void run_pending() {
     if (pending_.empty()) return;
+    if (sdk_host_pipes()) return run_pending_with_host_pipes();
     std::set<std::string> used;
     for (const Pending& p : pending_)
       for (const Setting& s : p.settings)
@@ -401,6 +431,54 @@ class PoclBackend final : public KernelBackend {
     transfers_.clear();
     for (const auto& name : used) collect_drained(streams_.at(name));
   }
+  // The launches, then the host's side of their host pipes as an SDK host program does it: it
+  // writes while a pipe takes values and reads whatever has come back when it does not, until
+  // every value is written and every drain has read its end packet.
+  void run_pending_with_host_pipes() {
+    for (const Pending& p : pending_) {
+      for (const Setting& s : p.settings)
+        cl_check(apply(p.kernel->object.get(), s), "clSetKernelArg");
+      enqueue(p.queue, p.kernel->object.get(), p.range);
+    }
+    pending_.clear();
+    for (const auto& [index, q] : queues_) cl_check(clFlush(q.get()), "clFlush");
+    const auto write = device_.write_host_pipe();
+    const auto read = device_.read_host_pipe();
+    for (bool more = true; more;) {
+      more = false;
+      for (auto& [name, s] : streams_) {
+        const auto bytes = size_t(s.stream.value_bytes);
+        if (s.stream.host_writes) {
+          while (s.written + bytes <= s.pending.size()) {
+            const cl_int status = write(s.sdk_pipe.get(), s.pending.data() + s.written);
+            if (status == host_pipe_full) break;
+            cl_check(status, "clWritePipeIntelFPGA");
+            s.written += bytes;
+          }
+          if (s.written + bytes <= s.pending.size()) more = true;
+        } else if (!s.ended) {
+          std::vector<std::byte> value(bytes);
+          const cl_int status = read(s.sdk_pipe.get(), value.data());
+          if (status != host_pipe_empty) {
+            cl_check(status, "clReadPipeIntelFPGA");
+            s.drained.insert(s.drained.end(), value.begin(), value.end());
+            int32_t first;
+            std::memcpy(&first, value.data(), sizeof first);
+            s.ended = first == end_mark;
+          }
+          if (!s.ended) more = true;
+        }
+      }
+    }
+    for (auto& [name, s] : streams_)
+      if (s.stream.host_writes) s.pending.clear(), s.written = 0;
+    for (const auto& [index, q] : queues_) cl_check(clFinish(q.get()), "clFinish");
+    for (const Transfer& t : transfers_)
+      if (t.direction != KernelArg::Direction::to_device)
+        copy(t.host.data(), t.memory.get(), t.host.size());
+    transfers_.clear();
+  }
+
   // The drain stops after the first value whose first int is END_MARK (the portability
   // protocol's end packet); it has no bound on its buffer, hence the whole-run size above.
   void collect_drained(Stream& s) {

@@ -21,6 +21,7 @@ namespace threefold::model {
 
 struct CycleSimEvents {
   sc_core::sc_event kernels_done;
+  sc_core::sc_event kernel_blocked;   // a kernel has begun to wait on a channel
   sc_core::sc_event autorun_blocked;  // an autorun kernel has begun to wait on a channel
 };
 
@@ -288,6 +289,7 @@ void CycleSim::stall(Kernel& k, Channel& c, bool write, int site) {
   k.blocked_site = site;
   set_state(k, write ? stalled_write : stalled_read, &c);
   if (k.autorun) events_->autorun_blocked.notify(sc_core::SC_ZERO_TIME);
+  events_->kernel_blocked.notify(sc_core::SC_ZERO_TIME);
   const uint64_t start = now_cycles();
   sc_core::wait(c.changed);
   current_ = &k;
@@ -423,8 +425,11 @@ void CycleSim::host_wait(Channel& c, const char* operation) {
   host_blocked_ = true;
   host_blocked_on_ =
       fmt::format("{} of host pipe {} ({}/{})", operation, c.name, c.queue.size(), c.depth);
+  host_blocked_channel_ = &c;
+  host_blocked_write_ = std::strcmp(operation, "write") == 0;
   sc_core::wait(c.changed);
   host_blocked_ = false;
+  host_blocked_channel_ = nullptr;
   if (aborting_) throw SimulationAborted{};
 }
 
@@ -459,6 +464,43 @@ std::optional<FifoEntry> CycleSim::try_host_read(const void* channel) {
   Channel& c = channel_at(channel, nullptr, -1);
   if (c.queue.empty() || c.queue.front().visible_cycle > now_cycles()) return std::nullopt;
   return pop(c);
+}
+
+bool CycleSim::kernels_stuck() const {
+  for (const auto& [name, k] : kernels_) {
+    if (!k->live) continue;
+    if (!k->blocked_on) return false;
+    const Channel& c = *k->blocked_on;
+    if (k->blocked_write ? c.queue.size() < size_t(c.depth) : !c.queue.empty()) return false;
+  }
+  return true;
+}
+
+bool CycleSim::host_write_unless_stuck(const void* channel, const void* value, int bytes,
+                                       uint64_t origin_cycle) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  while (c.queue.size() >= size_t(c.depth)) {
+    if (kernels_stuck()) return false;
+    sc_core::wait(c.changed | events_->kernel_blocked | events_->kernels_done);
+    if (aborting_) throw SimulationAborted{};
+  }
+  push(c, value, bytes, origin_cycle);
+  return true;
+}
+
+std::optional<FifoEntry> CycleSim::host_read_unless_stuck(const void* channel) {
+  Channel& c = channel_at(channel, nullptr, -1);
+  for (;;) {
+    if (!c.queue.empty()) {
+      const uint64_t visible = c.queue.front().visible_cycle;
+      if (visible <= now_cycles()) return pop(c);
+      wait_cycles(visible - now_cycles());
+      continue;
+    }
+    if (kernels_stuck()) return std::nullopt;
+    sc_core::wait(c.changed | events_->kernel_blocked | events_->kernels_done);
+    if (aborting_) throw SimulationAborted{};
+  }
 }
 
 CycleSim::Kernel& CycleSim::kernel_named(const std::string& name) {
@@ -754,6 +796,10 @@ void CycleSim::report_deadlock() {
   if (host_blocked_) {
     text += fmt::format("  host waiting for {}\n", host_blocked_on_);
     blocked.push_back({"host", host_blocked_on_, "", 0, 0, "", "", false});
+    if (const Channel* c = host_blocked_channel_) {  // the host is a party of the cycle too
+      const auto& other = host_blocked_write_ ? c->readers : c->writers;
+      if (other.size() == 1) waits_for["host"] = *other.begin();
+    }
   }
   const std::vector<std::string> loop = wait_for_cycle(blocked, waits_for);
   text += loop.empty()

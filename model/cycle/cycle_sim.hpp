@@ -170,6 +170,13 @@ class CycleSim {
   FifoEntry host_read(const void* channel);
   // A value readable now, without waiting (an RTL adapter polls once per clock cycle).
   std::optional<FifoEntry> try_host_read(const void* channel);
+  // A host pipe call that waits until it can happen or until the kernels are stuck (every live
+  // kernel blocked on a channel that cannot serve it: nothing changes without the host), and
+  // then fails: the OpenCL platform's non-blocking host pipe calls (backends/kernel_backend.hpp).
+  bool host_write_unless_stuck(const void* channel, const void* value, int bytes,
+                               uint64_t origin_cycle);
+  std::optional<FifoEntry> host_read_unless_stuck(const void* channel);
+  bool kernels_stuck() const;
   // The period of the kernel clock, for clocking RTL in step with the model.
   uint64_t period_ps() const { return period_ps_; }
 
@@ -238,6 +245,8 @@ class CycleSim {
   int live_host_threads_ = 0;
   bool host_blocked_ = false;
   std::string host_blocked_on_;
+  const Channel* host_blocked_channel_ = nullptr;  // a host pipe the host waits on, or none
+  bool host_blocked_write_ = false;
   std::exception_ptr failure_;
   std::unique_ptr<struct CycleSimEvents> events_;
   std::unique_ptr<ActivityTimeline> activity_;

@@ -129,7 +129,20 @@ struct Annotation {
 // The SDK attributes of each declaration of the compilation running on this thread (clang's
 // annotate attribute cannot carry arguments it has not evaluated itself).
 using AttributeTable = std::map<const clang::Decl*, std::vector<Annotation>>;
-thread_local AttributeTable* current_attributes = nullptr;
+}  // namespace
+}  // namespace threefold::model
+
+// One table per compilation and process, whatever copies of this file the process holds: the
+// threefold binary and the OpenCL platform it may load (`run --target pocl` with the platform's
+// loader) both register these attributes, and clang's registry (in libclang-cpp) gives every
+// compilation the first copy's handlers. Both export this name (the threefold binary's link
+// options, host/platform/threefold_opencl.map), so the platform's copy uses the binary's.
+extern "C" {
+__attribute__((visibility("default"))) thread_local void* threefold_sdk_attribute_table = nullptr;
+}
+
+namespace threefold::model {
+namespace {
 
 template <size_t Index>
 struct SdkAttributeInfo : clang::ParsedAttrInfo {
@@ -153,8 +166,9 @@ struct SdkAttributeInfo : clang::ParsedAttrInfo {
       }
       args.push_back(attr.getArgAsExpr(i));
     }
-    if (!current_attributes) return AttributeNotApplied;
-    (*current_attributes)[decl].push_back(
+    auto* table = static_cast<AttributeTable*>(threefold_sdk_attribute_table);
+    if (!table) return AttributeNotApplied;
+    (*table)[decl].push_back(
         {sdk_attributes[Index].name, std::vector<const clang::Expr*>(args.begin(), args.end())});
     return AttributeApplied;
   }
@@ -258,12 +272,12 @@ SourceLocation location_of(const clang::SourceManager& sm, clang::SourceLocation
 
 std::vector<Annotation> annotations_of(const clang::Decl* decl) {
   std::vector<Annotation> found;
-  if (current_attributes)
-    if (const auto it = current_attributes->find(decl->getCanonicalDecl());
-        it != current_attributes->end())
+  const auto* table = static_cast<const AttributeTable*>(threefold_sdk_attribute_table);
+  if (table)
+    if (const auto it = table->find(decl->getCanonicalDecl()); it != table->end())
       found = it->second;
-  if (current_attributes && decl->getCanonicalDecl() != decl)
-    if (const auto it = current_attributes->find(decl); it != current_attributes->end())
+  if (table && decl->getCanonicalDecl() != decl)
+    if (const auto it = table->find(decl); it != table->end())
       found.insert(found.end(), it->second.begin(), it->second.end());
   for (const auto* attr : decl->specific_attrs<clang::AnnotateAttr>()) {
     const llvm::StringRef text = attr->getAnnotation();
@@ -581,9 +595,9 @@ Attempt compile_once(const SdkSource& source,
   auto action_owner = std::make_unique<SdkAction>(attempt.context.get(), &attempt.program);
   SdkAction& action = *action_owner;
   AttributeTable attributes;
-  current_attributes = &attributes;
+  threefold_sdk_attribute_table = &attributes;
   struct Reset {
-    ~Reset() { current_attributes = nullptr; }
+    ~Reset() { threefold_sdk_attribute_table = nullptr; }
   } reset;
   // clang 15 itself crashes on some malformed input (e.g. `#pragma unroll` then another pragma
   // at the end of an unclosed function: tests/fuzz/regressions/frontend/). Its own driver runs

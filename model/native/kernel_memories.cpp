@@ -17,9 +17,7 @@ constexpr const char* mark = "threefold.kernel_memory";
 
 }  // namespace
 
-void mark_kernel_memories(llvm::Module& module, const SdkProgram& program,
-                          double register_limit_bytes) {
-  const llvm::DataLayout& layout = module.getDataLayout();
+void mark_kernel_memories(llvm::Module& module, const SdkProgram& program) {
   for (llvm::Function& f : module) {
     if (!is_kernel(f) || f.empty()) continue;
     const KernelInfo* kernel = program.kernel(f.getName().str());
@@ -28,9 +26,7 @@ void mark_kernel_memories(llvm::Module& module, const SdkProgram& program,
       auto* alloca = llvm::dyn_cast<llvm::AllocaInst>(&i);
       if (!alloca || !alloca->getAllocatedType()->isArrayTy() || !alloca->isStaticAlloca())
         continue;
-      const auto bytes = layout.getTypeAllocSize(alloca->getAllocatedType()).getFixedSize();
-      if (double(bytes) > register_limit_bytes)
-        alloca->setMetadata(mark, llvm::MDNode::get(module.getContext(), {}));
+      alloca->setMetadata(mark, llvm::MDNode::get(module.getContext(), {}));
     }
   }
 }

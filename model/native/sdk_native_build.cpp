@@ -275,9 +275,7 @@ SdkNative build_sdk_native(const SdkSource& source, SdkBuild build) {
   SdkNative native;
   native.build = build;
   native.program = m.program;
-  mark_kernel_memories(
-      module, m.program,
-      CostModel::load(model_data_dir() / "stratixv_costs.json").private_array_register_limit_bytes);
+  mark_kernel_memories(module, m.program);
   if (build != SdkBuild::golden) prepare_for_hls(m);
 
   std::optional<DesignEstimate> estimate;

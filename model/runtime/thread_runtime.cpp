@@ -219,6 +219,7 @@ int ThreadRuntime::channel(int op, void* address, void* value, int bytes, int si
         ch.writers.push_back(self->kernel);
     }
     if (ch.waiting > 0) ch.readable.notify_one();
+    if (host_waiting_on_ == &ch) host_cv_.notify_all();
     return 1;
   }
 
@@ -255,10 +256,46 @@ int ThreadRuntime::channel(int op, void* address, void* value, int bytes, int si
   return 1;
 }
 
-bool ThreadRuntime::settled_locked() const { return failure_ != nullptr || blocked_ == live_; }
+bool ThreadRuntime::settled_locked() const {
+  return failure_ != nullptr || (blocked_ == live_ && !host_attached_);
+}
 
 void ThreadRuntime::notify_host_if_settled() {
-  if (settled_locked()) host_cv_.notify_all();
+  // Also when only the attached host keeps the run open: its host_read waits for this.
+  if (failure_ != nullptr || blocked_ == live_) host_cv_.notify_all();
+}
+
+void ThreadRuntime::attach_host() {
+  std::lock_guard lock(mutex_);
+  host_attached_ = true;
+}
+
+int ThreadRuntime::host_read(void* address, void* value, int bytes) {
+  std::unique_lock lock(mutex_);
+  const auto found = channels_.find(address);
+  if (found == channels_.end())
+    throw std::invalid_argument(fmt::format("host read of undeclared channel {}", address));
+  Channel& ch = *found->second;
+  host_waiting_on_ = &ch;
+  host_cv_.wait(lock, [&] {
+    return ch.fill > 0 || blocked_ == live_ || failure_ != nullptr || stopping_.load();
+  });
+  host_waiting_on_ = nullptr;
+  lock.unlock();
+  return channel(int(ChannelOpCode::read_nb), address, value, bytes, -1);
+}
+
+void ThreadRuntime::detach_host() {
+  std::lock_guard lock(mutex_);
+  host_attached_ = false;
+  host_cv_.notify_all();
+}
+
+void ThreadRuntime::give_up(std::string blocked_call) {
+  std::lock_guard lock(mutex_);
+  host_gave_up_on_ = std::move(blocked_call);
+  host_attached_ = false;
+  host_cv_.notify_all();
 }
 
 void ThreadRuntime::wait() { wait_until(std::nullopt, {}, false); }
@@ -289,8 +326,11 @@ void ThreadRuntime::wait_until(std::optional<std::chrono::steady_clock::time_poi
   }
   const std::exception_ptr failure = failure_;
   std::string deadlock;
-  if (!failure && unfinished_ > 0) deadlock = deadlock_message();  // before stopping changes it
-  if (keep_running && !failure && deadlock.empty()) return;        // the autorun threads wait on
+  if (!failure && (unfinished_ > 0 || !host_gave_up_on_.empty()))
+    deadlock = deadlock_message();  // before stopping changes it
+  if (!deadlock.empty() && !host_gave_up_on_.empty())
+    deadlock += fmt::format("\n  host waiting forever for {}", host_gave_up_on_);
+  if (keep_running && !failure && deadlock.empty()) return;  // the autorun threads wait on
   waited_ = true;
   stop_locked();
   lock.unlock();

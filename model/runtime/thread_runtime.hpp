@@ -34,7 +34,9 @@
 // Threads the runtime did not launch (the host) may use channels too, e.g. to fill an input
 // before launch or drain an output after wait(); but a blocking read by such a thread that
 // would wait throws std::logic_error, since nothing accounts for the host in the deadlock
-// detection. Host writes concurrent with wait() are not supported for the same reason.
+// detection. Host writes concurrent with wait() are not supported for the same reason, unless
+// the host attaches (attach_host): it is then a party of the run, which wait() does not end
+// while it is attached, and its reads wait for a value or until the kernels are stuck.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -126,6 +128,16 @@ class ThreadRuntime {
   // What tf_rt_channel forwards to.
   int channel(int op, void* address, void* value, int bytes, int site);
 
+  // The host as a party of the run (the OpenCL platform's host pipes): while it is attached, a
+  // run whose kernels all wait is not over, since the host may still write. host_read waits for
+  // a value of the channel until every live thread waits (nothing will come without the host)
+  // and then returns 0. detach_host: the host takes no further part; give_up: it will wait
+  // forever in `blocked_call` ("read of host pipe out"), which wait() reports as a deadlock.
+  void attach_host();
+  int host_read(void* address, void* value, int bytes);
+  void detach_host();
+  void give_up(std::string blocked_call);
+
  private:
   using Channel = detail::RuntimeChannel;
   using Thread = detail::RuntimeThread;
@@ -161,6 +173,9 @@ class ThreadRuntime {
   int blocked_ = 0;
   int unfinished_ = 0;
   std::exception_ptr failure_;
+  bool host_attached_ = false;
+  const Channel* host_waiting_on_ = nullptr;  // the channel of a host_read that waits
+  std::string host_gave_up_on_;               // give_up's call, for the deadlock report
   bool waited_ = false;
   std::atomic<bool> stopping_{false};  // atomic: autorun loops read it between invocations
 };

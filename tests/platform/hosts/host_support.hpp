@@ -2,7 +2,9 @@
 // are (their AOCL utilities are not ours to copy): find a platform by part of its name, load an
 // .aocx or a kernel source, stop with the OpenCL error code on any failure.
 #pragma once
+#ifndef CL_TARGET_OPENCL_VERSION
 #define CL_TARGET_OPENCL_VERSION 120
+#endif
 #include <CL/cl.h>
 
 #include <algorithm>

@@ -504,5 +504,54 @@ TEST(ThreadRuntime, EachThreadKnowsItsKernel) {
   EXPECT_EQ(ThreadRuntime::current_kernel(), "");
 }
 
+// The host as a party of the run (the OpenCL platform's live host pipes), wait() on another
+// thread as the platform runs it.
+TEST(ThreadRuntime, AnAttachedHostStreamsThroughAKernelWhileItRuns) {
+  ThreadRuntime rt;
+  Channels ch;
+  rt.declare_channel(&ch.a, "host_in", sizeof(int));
+  rt.declare_channel(&ch.b, "host_out", sizeof(int));
+  rt.attach_host();
+  rt.launch("doubler", [&] {
+    for (int i = 0; i < 100; ++i) write(&ch.b, 2 * read<int>(&ch.a));
+  });
+  std::thread waiter([&] { rt.wait(); });
+  std::vector<int> got;
+  for (int i = 0; i < 100; ++i) {
+    int v = i;
+    ASSERT_EQ(rt.channel(2, &ch.a, &v, sizeof v, -1), 1);
+    // The kernel has all it needs for one value: host_read waits for it rather than failing.
+    ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v), 1);
+    got.push_back(v);
+  }
+  // Now the kernel has ended and nothing more will come: the read fails at once.
+  int v = -1;
+  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v), 0);
+  rt.detach_host();
+  waiter.join();
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(got[size_t(i)], 2 * i);
+}
+
+TEST(ThreadRuntime, AHostReadFailsOnlyWhenTheKernelsWaitForTheHost) {
+  ThreadRuntime rt;
+  Channels ch;
+  rt.declare_channel(&ch.a, "host_in", sizeof(int));
+  rt.declare_channel(&ch.b, "host_out", sizeof(int));
+  rt.attach_host();
+  rt.launch("echo", [&] {
+    for (;;) write(&ch.b, read<int>(&ch.a));
+  });
+  std::thread waiter([&] { EXPECT_THROW(rt.wait(), DeadlockError); });
+  int v = 0;
+  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v), 0);  // echo waits for host_in
+  // Attached, the host still may write: the run is not over, whatever the kernels wait for.
+  v = 7;
+  ASSERT_EQ(rt.channel(2, &ch.a, &v, sizeof v, -1), 1);
+  ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v), 1);
+  EXPECT_EQ(v, 7);
+  rt.give_up("read of host pipe host_out");  // the wait ends with the report
+  waiter.join();
+}
+
 }  // namespace
 }  // namespace threefold::runtime
