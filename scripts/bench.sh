@@ -93,16 +93,15 @@ model_s=$(wall_s "${model_env[@]}" -- --aocx "$platform_out/vector_ops.aocx")
 echo "PoCL ${pocl_s} s, threefold model device ${model_s} s: the model device takes" \
   "$(awk -v a="$pocl_s" -v b="$model_s" 'BEGIN { printf "%.1f", b / a }')x PoCL's wall time"
 echo
-echo "== issue 15: the seed's simple design's PoCL host program on the threefold model device"
-echo "   against threefold run --target model, bundled scene (modelled times)"
-out=$("$build_dir/threefold" run --design simple --target model "$scene/left.dat" "$scene/right.dat" \
-  -o "$platform_out/simple_model")
-grep -E "^  (modelled time|input rate|kernel-only rate)|^    (PCIe|host work|kernel launches)" <<<"$out"
-OCL_ICD_VENDORS="$build_dir/icd" THREEFOLD_DEVICES=model THREEFOLD_REPORT="$platform_out/simple_platform.json" \
-  "$build_dir/threefold" run --design simple --target pocl "$scene/left.dat" "$scene/right.dat" \
-  -o "$platform_out/simple_platform" 2>&1 | grep -E "^threefold platform|^  modelled device time"
-cmp -s "$platform_out/simple_model.bin" "$platform_out/simple_platform.bin" &&
-  echo "disparity events: byte-identical" || { echo "bench: the platform's disparity events differ"; exit 1; }
+echo "== issue 15: the seed designs' PoCL host programs on the threefold platform (golden and"
+echo "   model devices) against PoCL (disparity events) and against threefold run --target model"
+echo "   (modelled time less the host's own work between runs), bundled scene"
+for design_work in simple:serial combined:serial channels:serial hostpipes:beside; do
+  "$(dirname "$0")/../tests/platform/check_seed_host.sh" "$build_dir/threefold" "$build_dir/icd" \
+    "$platform_out/seed" "${design_work%%:*}" "${design_work##*:}" "$scene/left.dat" \
+    "$scene/right.dat" --pocl-mode concurrent | grep -vE "ran as" ||
+    { echo "bench: the ${design_work%%:*} design's host program disagrees"; exit 1; }
+done
 echo
 huge="$build_dir/bench/huge"
 # bounded_memory WHAT SMALL LARGE RUN-ARGS...: `threefold run RUN-ARGS` on the bundled scene tiled

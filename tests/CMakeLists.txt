@@ -517,6 +517,8 @@ platform_host_test(host_pipe_stream_deadlock status=4 pipe_stream host_pipe_stre
                    --write-all-first)
 set_tests_properties(platform/host_pipe_stream_deadlock PROPERTIES ENVIRONMENT
                      "CHECK_HOST_DEVICES=model")
+platform_host_test(host_pipe_stream_finish_first status=4 pipe_stream host_pipe_stream
+                   --finish-first)
 # Under AddressSanitizer the model device cannot end a run with an exception thrown after
 # sc_start (a deadlock, an out-of-bounds access): libsystemc's coroutines annotate their stack
 # switches wrongly, and the correction (model/cycle/systemc_asan_fibers.cpp) works by
@@ -525,6 +527,7 @@ set_tests_properties(platform/host_pipe_stream_deadlock PROPERTIES ENVIRONMENT
 # run on golden there; every build without sanitizers runs them on both devices.
 if(THREEFOLD_SANITIZE MATCHES "address")
   set_tests_properties(platform/channel_pipeline_deadlock platform/api_misuse_out_of_bounds
+                       platform/host_pipe_stream_finish_first
                        PROPERTIES ENVIRONMENT "CHECK_HOST_DEVICES=golden")
   # Its deadlock is the model device's alone (above).
   set_tests_properties(platform/host_pipe_stream_deadlock PROPERTIES DISABLED TRUE)

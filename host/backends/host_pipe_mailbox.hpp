@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "cycle/cycle_sim.hpp"
+
 namespace threefold {
 
 class HostPipeMailbox {
@@ -23,11 +25,11 @@ class HostPipeMailbox {
     std::vector<std::byte> bytes;  // write: the value; read: its size
   };
   struct Answer {
-    bool done = false;
+    model::CycleSim::HostCall call = model::CycleSim::HostCall::stuck;
     std::vector<std::byte> bytes;  // a read's value
   };
 
-  // The host's thread. A closed mailbox answers "not done".
+  // The host's thread. A closed mailbox answers "stuck" (the run is over).
   Answer call(Call c) {
     std::unique_lock lock(mutex_);
     if (closed_) return {};

@@ -67,11 +67,14 @@ struct HostStream {
 // can or until the kernels can go no further without the host ("stuck": every live kernel
 // blocked on a channel that cannot serve it), and only then fails, so a host program that polls
 // sees the kernels' progress without burning simulated time.
+// A call that waits too long without the kernels being stuck (kernels that poll a channel never
+// block) also fails, as `waited`: it says nothing about a deadlock.
 class LiveHostPipes {
  public:
+  enum class Call { done, stuck, waited };
   virtual ~LiveHostPipes() = default;
-  virtual bool write(const std::string& pipe, std::span<const std::byte> value) = 0;
-  virtual bool read(const std::string& pipe, std::span<std::byte> value) = 0;
+  virtual Call write(const std::string& pipe, std::span<const std::byte> value) = 0;
+  virtual Call read(const std::string& pipe, std::span<std::byte> value) = 0;
   // The host makes no more pipe calls in this run: wait() ends without it.
   virtual void detach() = 0;
   // The host keeps failing on `pipe` while the kernels are stuck: wait() ends with the

@@ -292,14 +292,18 @@ class SdkThreadBackend final : public KernelBackend, private LiveHostPipes {
     return 4;
   }
 
-  bool write(const std::string& pipe, std::span<const std::byte> value) override {
+  Call write(const std::string& pipe, std::span<const std::byte> value) override {
     const LivePipe& p = live_pipe(pipe, value.size());
-    return runtime_.channel(int(runtime::ChannelOpCode::write), p.address,
-                            const_cast<std::byte*>(value.data()), p.value_bytes, -1) != 0;
+    runtime_.channel(int(runtime::ChannelOpCode::write), p.address,
+                     const_cast<std::byte*>(value.data()), p.value_bytes, -1);
+    return Call::done;
   }
-  bool read(const std::string& pipe, std::span<std::byte> value) override {
+  Call read(const std::string& pipe, std::span<std::byte> value) override {
     const LivePipe& p = live_pipe(pipe, value.size());
-    return runtime_.host_read(p.address, value.data(), p.value_bytes) != 0;
+    // Kernels that poll a channel never wait: a read gives up on them after a while.
+    const int got = runtime_.host_read(p.address, value.data(), p.value_bytes,
+                                       std::chrono::milliseconds(10));
+    return got == 1 ? Call::done : got == 0 ? Call::stuck : Call::waited;
   }
   void detach() override { runtime_.detach_host(); }
   void give_up(const std::string& pipe, bool write) override {

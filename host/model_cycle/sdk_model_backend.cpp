@@ -23,6 +23,9 @@ namespace {
 constexpr double activity_bin_us = 0.1;
 
 constexpr int host_pipe_depth = 16;
+// A live host pipe call waits at most this long for kernels that are not stuck (they may poll
+// a channel for ever) before it fails: about 25 us at 400 MHz, a polling host's interval.
+constexpr uint64_t host_call_limit_cycles = 10000;
 
 struct Invocation {
   const model::SdkEntry* entry = nullptr;
@@ -285,10 +288,10 @@ class SdkModelBackend final : public KernelBackend, private LiveHostPipes {
       void* address = call.kind == HostPipeMailbox::Kind::detach ? nullptr : pipe_token(call.pipe);
       switch (call.kind) {
         case HostPipeMailbox::Kind::detach:
-          mailbox_.answer({true, {}});
+          mailbox_.answer({model::CycleSim::HostCall::done, {}});
           return;
         case HostPipeMailbox::Kind::give_up:
-          mailbox_.answer({true, {}});
+          mailbox_.answer({model::CycleSim::HostCall::done, {}});
           if (call.write)
             sim.host_write_bytes(address, call.bytes.data(), int(call.bytes.size()),
                                  sim.now_cycles());
@@ -296,31 +299,41 @@ class SdkModelBackend final : public KernelBackend, private LiveHostPipes {
             sim.host_read(address);
           return;
         case HostPipeMailbox::Kind::write:
-          answer.done = sim.host_write_unless_stuck(address, call.bytes.data(),
-                                                    int(call.bytes.size()), sim.now_cycles());
+          answer.call = sim.host_write_unless_stuck(address, call.bytes.data(),
+                                                    int(call.bytes.size()), sim.now_cycles(),
+                                                    host_call_limit_cycles);
           break;
-        case HostPipeMailbox::Kind::read:
-          if (const auto entry = sim.host_read_unless_stuck(address)) {
-            answer.done = true;
-            const auto* bytes = reinterpret_cast<const std::byte*>(entry->bytes);
+        case HostPipeMailbox::Kind::read: {
+          model::FifoEntry entry;
+          answer.call = sim.host_read_unless_stuck(address, entry, host_call_limit_cycles);
+          if (answer.call == model::CycleSim::HostCall::done) {
+            const auto* bytes = reinterpret_cast<const std::byte*>(entry.bytes);
             answer.bytes.assign(bytes, bytes + call.bytes.size());
           }
           break;
+        }
       }
-      if (answer.done) pacing.transfer(sim);
+      if (answer.call == model::CycleSim::HostCall::done) pacing.transfer(sim);
       mailbox_.answer(std::move(answer));
     }
   }
 
-  bool write(const std::string& pipe, std::span<const std::byte> value) override {
-    return mailbox_.call({HostPipeMailbox::Kind::write, pipe, true, {value.begin(), value.end()}})
-        .done;
+  static Call call_of(model::CycleSim::HostCall c) {
+    return c == model::CycleSim::HostCall::done    ? Call::done
+           : c == model::CycleSim::HostCall::stuck ? Call::stuck
+                                                   : Call::waited;
   }
-  bool read(const std::string& pipe, std::span<std::byte> value) override {
+  Call write(const std::string& pipe, std::span<const std::byte> value) override {
+    return call_of(
+        mailbox_.call({HostPipeMailbox::Kind::write, pipe, true, {value.begin(), value.end()}})
+            .call);
+  }
+  Call read(const std::string& pipe, std::span<std::byte> value) override {
     HostPipeMailbox::Answer a = mailbox_.call(
         {HostPipeMailbox::Kind::read, pipe, false, std::vector<std::byte>(value.size())});
-    if (a.done) std::copy(a.bytes.begin(), a.bytes.end(), value.begin());
-    return a.done;
+    if (a.call == model::CycleSim::HostCall::done)
+      std::copy(a.bytes.begin(), a.bytes.end(), value.begin());
+    return call_of(a.call);
   }
   void detach() override { mailbox_.call({HostPipeMailbox::Kind::detach, {}, false, {}}); }
   void give_up(const std::string& pipe, bool write) override {

@@ -77,7 +77,11 @@ struct _cl_mem {
   struct Pipe {
     cl_uint packet_bytes = 0, max_packets = 0;
     std::deque<std::vector<std::byte>> left;  // written by a run that ended before the host read
-    int unbound_calls = 0;                    // calls in a row that found no kernel bound to it
+    // Written by the host before its kernel runs (up to max_packets, as the SDK's runtime keeps
+    // them); they go first when it starts.
+    std::deque<std::vector<std::byte>> early;
+    int unbound_calls = 0;    // calls in a row that found no kernel bound to it
+    std::string stream_name;  // the runs' name for it: its parameter's, made unique (set_kernel_arg)
   };
   std::optional<Pipe> pipe;
 };

@@ -27,6 +27,10 @@ std::mutex& run_mutex() {
   return mutex;
 }
 
+// The session whose run is live (host pipes), if any: it holds run_mutex and the builds'
+// process-wide state until the host takes no further part, so every other run ends it first.
+DeviceSession* live_session = nullptr;
+
 // Exit statuses as threefold's commands use them (README).
 constexpr int error_status = 1, deadlock_status = 4, timeout_status = 5;
 
@@ -85,7 +89,8 @@ void DeviceSession::submit(int queue, Command command) {
       kind_ == DeviceKind::model ? uint64_t(device_ns_) : wall_ns();
   command.event->status = CL_SUBMITTED;
   command.sequence = submitted_++;
-  const bool idle = pending_.find(queue) == pending_.end() || pending_[queue].empty();
+  const bool idle = (pending_.find(queue) == pending_.end() || pending_[queue].empty()) &&
+                    !(live_ && live_->queues.count(queue));
   if (idle && !command.launch && (ready(command) || failed(command))) {
     busy_ = true;
     if (failed(command))
@@ -193,6 +198,7 @@ DeviceSession::Batch DeviceSession::take_kernel_batch() {
 }
 
 std::unique_ptr<KernelBackend> DeviceSession::make_backend(BuiltProgram& program) {
+  if (live_session && live_session != this) live_session->end_live_run();
   const std::shared_ptr<const model::SdkNative> native = program.native(kind_);
   if (kind_ == DeviceKind::golden) return make_sdk_thread_backend(native, golden_timeout());
   SdkModelOptions options;
@@ -239,6 +245,14 @@ void DeviceSession::end_with(std::exception_ptr error) {
 bool DeviceSession::run_kernel_batch() {
   Batch batch = take_kernel_batch();
   if (batch.commands.empty()) return false;
+  // Host pipes the host does not call in this run: served as in a live run, without the host
+  // (what the kernels leave in them waits for later calls, what they wait for is a deadlock).
+  if (std::any_of(batch.commands.begin(), batch.commands.end(),
+                  [](const auto& c) { return !c.second.host_pipes.empty(); })) {
+    start_live(std::move(batch));
+    finish_live_batch();
+    return true;
+  }
   const uint64_t wall_start = wall_ns();
   BackendResult result;
   try {
@@ -331,44 +345,63 @@ bool DeviceSession::start_live_batch(cl_mem pipe) {
       if (!run_kernel_batch() && !host_work) return false;
       continue;
     }
-    auto live = std::make_unique<LiveBatch>();
-    live->wall_start = wall_ns();
-    try {
-      live->backend = make_backend(*batch.program);
-      for (const auto& [queue, command] : batch.commands)
-        for (const auto& [mem, name] : command.host_pipes) {
-          live->streams[mem] = name;
-          HostStream stream;
-          stream.name = name;
-          stream.host_writes = mem->flags & CL_MEM_HOST_WRITE_ONLY;
-          stream.value_bytes = int(mem->pipe->packet_bytes);
-          stream.live = true;
-          stream.depth = int(mem->pipe->max_packets);
-          live->backend->bind_stream(stream);
-        }
-      launch_batch(*live->backend, batch);
-      live->pipes = live->backend->live_host_pipes();
-      if (!live->pipes) throw std::logic_error("the build serves no live host pipes");
-    } catch (...) {
-      end_with(std::current_exception());
-    }
-    live->batch = std::move(batch);
-    LiveBatch* l = live.get();
-    l->thread = std::thread([l] {
-      std::lock_guard lock(run_mutex());
-      try {
-        l->result = l->backend->wait();
-      } catch (...) {
-        l->error = std::current_exception();
-      }
-    });
-    live_ = std::move(live);
+    start_live(std::move(batch));
     return true;
   }
 }
 
+void DeviceSession::start_live(Batch batch) {
+  auto live = std::make_unique<LiveBatch>();
+  live->wall_start = wall_ns();
+  try {
+    live->backend = make_backend(*batch.program);
+    for (const auto& [queue, command] : batch.commands) {
+      live->queues.insert(queue);
+      for (const auto& [mem, name] : command.host_pipes) {
+        live->streams[mem] = name;
+        HostStream stream;
+        stream.name = name;
+        stream.host_writes = mem->flags & CL_MEM_HOST_WRITE_ONLY;
+        stream.value_bytes = int(mem->pipe->packet_bytes);
+        stream.live = true;
+        stream.depth = int(mem->pipe->max_packets);
+        live->backend->bind_stream(stream);
+      }
+    }
+    launch_batch(*live->backend, batch);
+    live->pipes = live->backend->live_host_pipes();
+    if (!live->pipes) throw std::logic_error("the build serves no live host pipes");
+  } catch (...) {
+    end_with(std::current_exception());
+  }
+  live->batch = std::move(batch);
+  LiveBatch* l = live.get();
+  l->thread = std::thread([l] {
+    std::lock_guard lock(run_mutex());
+    try {
+      l->result = l->backend->wait();
+    } catch (...) {
+      l->error = std::current_exception();
+    }
+  });
+  live_ = std::move(live);
+  live_session = this;
+  // What the host wrote before the kernel ran goes first (it fits: the pipe holds as many).
+  for (const auto& [mem, name] : live_->streams)
+    for (; !mem->pipe->early.empty(); mem->pipe->early.pop_front())
+      live_->pipes->write(name, mem->pipe->early.front());
+}
+
+void DeviceSession::end_live_run() {
+  const bool was_busy = std::exchange(busy_, true);
+  finish_live_batch();
+  busy_ = was_busy;
+  settle();
+}
+
 void DeviceSession::finish_live_batch() {
   std::unique_ptr<LiveBatch> live = std::move(live_);
+  live_session = nullptr;
   live->pipes->detach();
   live->thread.join();
   if (live->error) end_with(live->error);
@@ -385,27 +418,38 @@ void DeviceSession::finish_live_batch() {
 }
 
 cl_int DeviceSession::host_pipe_call(cl_mem pipe, std::span<std::byte> value, bool write) {
-  if (live_ && !live_->streams.count(pipe)) {  // another run's pipe: that run is over for the host
-    busy_ = true;
-    finish_live_batch();
-    busy_ = false;
-    settle();
-  }
+  if (live_ && !live_->streams.count(pipe)) end_live_run();  // another run's: over for the host
   if (!live_) {
     busy_ = true;
     const bool started = start_live_batch(pipe);
     busy_ = false;
     settle();
-    if (!started) return write ? CL_PIPE_FULL : CL_PIPE_EMPTY;
+    if (!started) {
+      // Its kernel waits for events that have not completed: the SDK's runtime keeps what fits
+      // of the host's writes meanwhile and fails the rest, and every read.
+      if (write && pipe->pipe->early.size() < pipe->pipe->max_packets) {
+        pipe->pipe->early.emplace_back(value.begin(), value.end());
+        return CL_SUCCESS;
+      }
+      if (++unstarted_calls_ >= stuck_host_pipe_calls)
+        end_program("DEADLOCK",
+                    fmt::format("the host {} host pipe {} in vain {} times in a row while the "
+                                "kernel bound to it cannot start: it waits for events that "
+                                "have not completed\n",
+                                write ? "writes" : "reads", pipe->pipe->stream_name,
+                                unstarted_calls_),
+                    deadlock_status);
+      return write ? CL_PIPE_FULL : CL_PIPE_EMPTY;
+    }
   }
+  unstarted_calls_ = 0;
   LiveBatch& live = *live_;
   const std::string& stream = live.streams.at(pipe);
-  const bool done = write ? live.pipes->write(stream, value) : live.pipes->read(stream, value);
-  if (done) {
-    live.stuck_calls = 0;
-    return CL_SUCCESS;
-  }
-  if (++live.stuck_calls >= stuck_host_pipe_calls) {
+  using Call = LiveHostPipes::Call;
+  const Call call = write ? live.pipes->write(stream, value) : live.pipes->read(stream, value);
+  if (call != Call::stuck) live.stuck_calls = 0;  // the kernels are not waiting for the host
+  if (call == Call::done) return CL_SUCCESS;
+  if (call == Call::stuck && ++live.stuck_calls >= stuck_host_pipe_calls) {
     live.pipes->give_up(stream, write);
     busy_ = true;
     finish_live_batch();  // ends the program with the deadlock report

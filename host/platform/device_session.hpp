@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <span>
 #include <string>
 #include <thread>
@@ -119,12 +120,14 @@ class DeviceSession {
     std::unique_ptr<KernelBackend> backend;
     LiveHostPipes* pipes = nullptr;
     std::map<cl_mem, std::string> streams;  // each host pipe's stream (its parameter)
+    std::set<int> queues;                   // the queues its kernels came from (busy until it ends)
     std::thread thread;
     BackendResult result;
     std::exception_ptr error;
     uint64_t wall_start = 0;
     int stuck_calls = 0;
   };
+  int unstarted_calls_ = 0;  // host pipe calls in a row whose kernel could not start
   bool ready(const Command& command) const;
   bool failed(const Command& command) const;  // a wait has a negative status
   void fail(Command& command);
@@ -140,7 +143,9 @@ class DeviceSession {
   void account_batch(Batch& batch, const BackendResult& result, uint64_t wall_start);
   [[noreturn]] void end_with(std::exception_ptr error);
   bool start_live_batch(cl_mem pipe);  // false: no batch holding it can start now
+  void start_live(Batch batch);
   void finish_live_batch();
+  void end_live_run();  // finish_live_batch from outside a step (another session's run)
   void complete(Command& command, uint64_t start_ns, uint64_t end_ns, cl_int status = CL_COMPLETE);
   void settle();  // the deferred callbacks and releases, once the session is consistent
   uint64_t wall_ns() const;

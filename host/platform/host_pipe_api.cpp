@@ -17,9 +17,9 @@
 namespace threefold::platform {
 namespace {
 
-// The SDK's host pipe limits are the board's; these are threefold's, generous.
-constexpr cl_uint max_packet_bytes = 1024;
-constexpr cl_uint max_packets = 1 << 20;
+// The builds' channels carry up to 64 bytes a value (runtime::max_payload_bytes, the cycle
+// model's FifoEntry).
+constexpr cl_uint max_packet_bytes = 64;
 
 cl_mem CL_API_CALL create_pipe(cl_context c, cl_mem_flags flags, cl_uint packet_bytes,
                                cl_uint packets, const cl_pipe_properties* properties,
@@ -34,7 +34,7 @@ cl_mem CL_API_CALL create_pipe(cl_context c, cl_mem_flags flags, cl_uint packet_
                          ? (flags == CL_MEM_HOST_READ_ONLY || flags == CL_MEM_HOST_WRITE_ONLY)
                          : (flags & ~standard) == 0;
   if (!valid || properties) return with_error<cl_mem>(errcode_ret, CL_INVALID_VALUE, nullptr);
-  if (packet_bytes == 0 || packet_bytes > max_packet_bytes || packets == 0 || packets > max_packets)
+  if (packet_bytes == 0 || packet_bytes > max_packet_bytes || packets == 0)
     return with_error<cl_mem>(errcode_ret, CL_INVALID_PIPE_SIZE, nullptr);
   auto* m = new _cl_mem();
   m->dispatch = dispatch_table();
@@ -64,9 +64,11 @@ cl_int CL_API_CALL get_pipe_info(cl_mem m, cl_pipe_info name, size_t size, void*
 
 cl_int host_pipe_call(cl_mem m, void* value, bool write) {
   std::lock_guard lock(api_mutex());
-  if (!alive(m) || !m->pipe || !value) return CL_INVALID_MEM_OBJECT;
+  if (!alive(m) || !m->pipe) return CL_INVALID_MEM_OBJECT;
+  if (!value) return CL_INVALID_VALUE;
   if (!(m->flags & (write ? CL_MEM_HOST_WRITE_ONLY : CL_MEM_HOST_READ_ONLY)))
     return CL_INVALID_MEM_OBJECT;  // the pipe's flags say the host goes the other way
+  if (m->pipe->stream_name.empty()) return CL_INVALID_KERNEL;  // never bound (the SDK's code)
   if (!write && !m->pipe->left.empty()) {
     std::memcpy(value, m->pipe->left.front().data(), m->pipe->packet_bytes);
     m->pipe->left.pop_front();
@@ -78,8 +80,13 @@ cl_int host_pipe_call(cl_mem m, void* value, bool write) {
       m->pipe->unbound_calls = 0;
       return session->host_pipe_call(m, bytes, write);
     }
-  // Bound to no kernel enqueued so far: the SDK's runtime fails the call too. A host that keeps
-  // trying waits for a kernel it never enqueues.
+  // Bound, but to no kernel enqueued so far: the SDK's runtime keeps what fits of the host's
+  // writes for the kernel and fails the rest, and every read. A host that keeps trying waits for
+  // a kernel it never enqueues.
+  if (write && m->pipe->early.size() < m->pipe->max_packets) {
+    m->pipe->early.emplace_back(bytes.begin(), bytes.end());
+    return CL_SUCCESS;
+  }
   if (++m->pipe->unbound_calls >= DeviceSession::stuck_host_pipe_calls) {
     std::fflush(stdout);
     fmt::print(stderr,

@@ -371,8 +371,14 @@ cl_int CL_API_CALL set_kernel_arg(cl_kernel k, cl_uint index, size_t size, const
                    param.pointee_bytes);
         return CL_INVALID_ARG_VALUE;
       }
+      // A run's host pipes are told apart by name: each pipe object its own, the parameter's.
+      if (m->pipe->stream_name.empty()) {
+        static std::map<std::string, int> taken;
+        const int n = taken[param.name]++;
+        m->pipe->stream_name = n == 0 ? param.name : fmt::format("{}#{}", param.name, n + 1);
+      }
       arg.arg.kind = KernelArg::Kind::host_pipe;
-      arg.arg.name = param.name;
+      arg.arg.name = m->pipe->stream_name;
       arg.mem = m;
       break;
     }

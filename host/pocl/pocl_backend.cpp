@@ -435,6 +435,10 @@ class PoclBackend final : public KernelBackend {
   // writes while a pipe takes values and reads whatever has come back when it does not, until
   // every value is written and every drain has read its end packet.
   void run_pending_with_host_pipes() {
+    std::set<std::string> used;  // the pipes of these launches (a drain ends at its end packet)
+    for (const Pending& p : pending_)
+      for (const Setting& s : p.settings)
+        if (!s.pipe.empty()) used.insert(s.pipe), streams_.at(s.pipe).ended = false;
     for (const Pending& p : pending_) {
       for (const Setting& s : p.settings)
         cl_check(apply(p.kernel->object.get(), s), "clSetKernelArg");
@@ -447,6 +451,7 @@ class PoclBackend final : public KernelBackend {
     for (bool more = true; more;) {
       more = false;
       for (auto& [name, s] : streams_) {
+        if (!used.count(name)) continue;
         const auto bytes = size_t(s.stream.value_bytes);
         if (s.stream.host_writes) {
           while (s.written + bytes <= s.pending.size()) {
@@ -462,9 +467,9 @@ class PoclBackend final : public KernelBackend {
           if (status != host_pipe_empty) {
             cl_check(status, "clReadPipeIntelFPGA");
             s.drained.insert(s.drained.end(), value.begin(), value.end());
-            int32_t first;
-            std::memcpy(&first, value.data(), sizeof first);
-            s.ended = first == end_mark;
+            int32_t first = 0;
+            std::memcpy(&first, value.data(), std::min(sizeof first, bytes));
+            s.ended = bytes >= sizeof first && first == end_mark;
           }
           if (!s.ended) more = true;
         }

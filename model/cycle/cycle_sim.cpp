@@ -476,29 +476,51 @@ bool CycleSim::kernels_stuck() const {
   return true;
 }
 
-bool CycleSim::host_write_unless_stuck(const void* channel, const void* value, int bytes,
-                                       uint64_t origin_cycle) {
+// Stuck only if it stays so once the processes woken in this delta have run (a queue's next
+// launch starts in the delta after the kernel before it ends).
+bool CycleSim::settled_stuck() {
+  for (int delta = 0; delta < 3; ++delta) {
+    if (!kernels_stuck()) return false;
+    sc_core::wait(sc_core::SC_ZERO_TIME);
+    if (aborting_) throw SimulationAborted{};
+  }
+  return kernels_stuck();
+}
+
+CycleSim::HostCall CycleSim::host_write_unless_stuck(const void* channel, const void* value,
+                                                     int bytes, uint64_t origin_cycle,
+                                                     uint64_t limit_cycles) {
   Channel& c = channel_at(channel, nullptr, -1);
+  const uint64_t until = now_cycles() + limit_cycles;
   while (c.queue.size() >= size_t(c.depth)) {
-    if (kernels_stuck()) return false;
-    sc_core::wait(c.changed | events_->kernel_blocked | events_->kernels_done);
+    if (settled_stuck()) return HostCall::stuck;
+    if (now_cycles() >= until) return HostCall::waited;
+    sc_core::wait(sc_core::sc_time(double((until - now_cycles()) * period_ps_), sc_core::SC_PS),
+                  c.changed | events_->kernel_blocked | events_->kernels_done);
     if (aborting_) throw SimulationAborted{};
   }
   push(c, value, bytes, origin_cycle);
-  return true;
+  return HostCall::done;
 }
 
-std::optional<FifoEntry> CycleSim::host_read_unless_stuck(const void* channel) {
+CycleSim::HostCall CycleSim::host_read_unless_stuck(const void* channel, FifoEntry& entry,
+                                                    uint64_t limit_cycles) {
   Channel& c = channel_at(channel, nullptr, -1);
+  const uint64_t until = now_cycles() + limit_cycles;
   for (;;) {
     if (!c.queue.empty()) {
       const uint64_t visible = c.queue.front().visible_cycle;
-      if (visible <= now_cycles()) return pop(c);
+      if (visible <= now_cycles()) {
+        entry = pop(c);
+        return HostCall::done;
+      }
       wait_cycles(visible - now_cycles());
       continue;
     }
-    if (kernels_stuck()) return std::nullopt;
-    sc_core::wait(c.changed | events_->kernel_blocked | events_->kernels_done);
+    if (settled_stuck()) return HostCall::stuck;
+    if (now_cycles() >= until) return HostCall::waited;
+    sc_core::wait(sc_core::sc_time(double((until - now_cycles()) * period_ps_), sc_core::SC_PS),
+                  c.changed | events_->kernel_blocked | events_->kernels_done);
     if (aborting_) throw SimulationAborted{};
   }
 }

@@ -170,12 +170,14 @@ class CycleSim {
   FifoEntry host_read(const void* channel);
   // A value readable now, without waiting (an RTL adapter polls once per clock cycle).
   std::optional<FifoEntry> try_host_read(const void* channel);
-  // A host pipe call that waits until it can happen or until the kernels are stuck (every live
-  // kernel blocked on a channel that cannot serve it: nothing changes without the host), and
-  // then fails: the OpenCL platform's non-blocking host pipe calls (backends/kernel_backend.hpp).
-  bool host_write_unless_stuck(const void* channel, const void* value, int bytes,
-                               uint64_t origin_cycle);
-  std::optional<FifoEntry> host_read_unless_stuck(const void* channel);
+  // A host pipe call that waits until it can happen, or until the kernels are stuck (every live
+  // kernel blocked on a channel that cannot serve it: nothing changes without the host), or at
+  // most `limit_cycles` (kernels that poll never block): the OpenCL platform's non-blocking host
+  // pipe calls (backends/kernel_backend.hpp).
+  enum class HostCall { done, stuck, waited };
+  HostCall host_write_unless_stuck(const void* channel, const void* value, int bytes,
+                                   uint64_t origin_cycle, uint64_t limit_cycles);
+  HostCall host_read_unless_stuck(const void* channel, FifoEntry& entry, uint64_t limit_cycles);
   bool kernels_stuck() const;
   // The period of the kernel clock, for clocking RTL in step with the model.
   uint64_t period_ps() const { return period_ps_; }
@@ -216,6 +218,7 @@ class CycleSim {
   void record_fill(Channel& c);
   void close_interval(Channel& c);
   void host_wait(Channel& c, const char* operation);  // the host blocked on a host pipe
+  bool settled_stuck();
   void push(Channel& c, const void* value, int bytes, uint64_t origin_cycle);
   void stop_autorun();
   void wait_for_autorun_to_block();

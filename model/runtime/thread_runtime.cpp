@@ -270,19 +270,21 @@ void ThreadRuntime::attach_host() {
   host_attached_ = true;
 }
 
-int ThreadRuntime::host_read(void* address, void* value, int bytes) {
+int ThreadRuntime::host_read(void* address, void* value, int bytes,
+                             std::chrono::milliseconds limit) {
   std::unique_lock lock(mutex_);
   const auto found = channels_.find(address);
   if (found == channels_.end())
     throw std::invalid_argument(fmt::format("host read of undeclared channel {}", address));
   Channel& ch = *found->second;
   host_waiting_on_ = &ch;
-  host_cv_.wait(lock, [&] {
+  const bool ready = host_cv_.wait_for(lock, limit, [&] {
     return ch.fill > 0 || blocked_ == live_ || failure_ != nullptr || stopping_.load();
   });
   host_waiting_on_ = nullptr;
   lock.unlock();
-  return channel(int(ChannelOpCode::read_nb), address, value, bytes, -1);
+  const int got = channel(int(ChannelOpCode::read_nb), address, value, bytes, -1);
+  return got == 1 ? 1 : ready ? 0 : -1;
 }
 
 void ThreadRuntime::detach_host() {
@@ -341,6 +343,7 @@ void ThreadRuntime::wait_until(std::optional<std::chrono::steady_clock::time_poi
 
 void ThreadRuntime::stop_locked() {
   stopping_.store(true);
+  host_cv_.notify_all();  // a host_read waiting
   for (Channel* ch : declaration_order_) ch->readable.notify_all();
 }
 

@@ -131,10 +131,11 @@ class ThreadRuntime {
   // The host as a party of the run (the OpenCL platform's host pipes): while it is attached, a
   // run whose kernels all wait is not over, since the host may still write. host_read waits for
   // a value of the channel until every live thread waits (nothing will come without the host)
-  // and then returns 0. detach_host: the host takes no further part; give_up: it will wait
+  // and then returns 0, or until `limit` passes (threads that poll never wait) and returns -1.
+  // detach_host: the host takes no further part; give_up: it will wait
   // forever in `blocked_call` ("read of host pipe out"), which wait() reports as a deadlock.
   void attach_host();
-  int host_read(void* address, void* value, int bytes);
+  int host_read(void* address, void* value, int bytes, std::chrono::milliseconds limit);
   void detach_host();
   void give_up(std::string blocked_call);
 

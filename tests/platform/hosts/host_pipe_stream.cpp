@@ -2,10 +2,14 @@
 // the SDK's documentation shows them: clCreatePipe with CL_MEM_HOST_WRITE_ONLY / READ_ONLY,
 // clSetKernelArg, the two tasks enqueued once, then clWritePipeIntelFPGA / clReadPipeIntelFPGA
 // (found through clGetExtensionFunctionAddressForPlatform) value by value: the host writes while
-// the pipe takes values and reads whatever has come back when it does not.
+// the pipe takes values and reads whatever has come back when it does not. The first values go
+// before the kernels are enqueued (the runtime keeps them for the kernel); after the stream, a
+// blocking read of a buffer the last kernel writes at its end, on that kernel's queue.
 //   --write-all-first  writes the whole stream before reading anything: with pipes shallower
 //                      than the stream the kernels and the host wait for each other for ever;
 //                      on threefold the program ends with the deadlock report (exit 4).
+//   --finish-first     calls clFinish before any pipe call: the kernels wait for the host, the
+//                      host for them (exit 4 with the report on threefold)
 //   --count N          values in the stream (default 5000); --depth D the pipes' depth (16)
 // clCreatePipe is OpenCL 2.0; the rest of the program is 1.2, clCreateCommandQueue included.
 #define CL_TARGET_OPENCL_VERSION 200
@@ -58,16 +62,24 @@ int main(int argc, char** argv) {
   CHECK(clSetKernelArg(scale, 2, sizeof(int), &factor));
   CHECK(clSetKernelArg(accumulate, 0, sizeof(cl_mem), &host_out));
   CHECK(clSetKernelArg(accumulate, 1, sizeof(int), &count));
+  cl_mem total_buf =
+      clCreateBuffer(d.context, CL_MEM_WRITE_ONLY, sizeof(cl_int4), nullptr, &status);
+  CHECK(status);
+  CHECK(clSetKernelArg(accumulate, 2, sizeof(cl_mem), &total_buf));
+
+  std::vector<cl_int4> in(static_cast<size_t>(count)), out;
+  for (int i = 0; i < count; ++i) in[size_t(i)] = {{(i * 7919) % 1009 - 500, i % 17, -i % 5, i}};
+  int written = 0;
+  for (; written < count && written < depth / 2; ++written)  // kept until the kernel runs
+    CHECK(write_pipe(host_in, &in[size_t(written)]));
   cl_event scale_done = nullptr, accumulate_done = nullptr;
   CHECK(clEnqueueTask(scale_queue, scale, 0, nullptr, &scale_done));
   CHECK(clEnqueueTask(accumulate_queue, accumulate, 0, nullptr, &accumulate_done));
   CHECK(clFlush(scale_queue));
   CHECK(clFlush(accumulate_queue));
+  if (options.has("--finish-first")) CHECK(clFinish(accumulate_queue));
 
-  std::vector<cl_int4> in(static_cast<size_t>(count)), out;
-  for (int i = 0; i < count; ++i) in[size_t(i)] = {{(i * 7919) % 1009 - 500, i % 17, -i % 5, i}};
   const bool write_all_first = options.has("--write-all-first");
-  int written = 0;
   unsigned long long full = 0, empty = 0;
   while (int(out.size()) < count) {
     if (written < count) {
@@ -89,6 +101,16 @@ int main(int argc, char** argv) {
     else
       CHECK(r);
   }
+  cl_int4 total;
+  cl_event read_done = nullptr;
+  CHECK(clEnqueueReadBuffer(accumulate_queue, total_buf, CL_TRUE, 0, sizeof total, &total, 0,
+                            nullptr, &read_done));
+  // In order on its queue: the read starts once the kernel has ended.
+  cl_ulong read_start = 0, kernel_end = 0;
+  CHECK(clGetEventProfilingInfo(read_done, CL_PROFILING_COMMAND_START, sizeof read_start,
+                                &read_start, nullptr));
+  CHECK(clGetEventProfilingInfo(accumulate_done, CL_PROFILING_COMMAND_END, sizeof kernel_end,
+                                &kernel_end, nullptr));
   CHECK(clFinish(scale_queue));
   CHECK(clFinish(accumulate_queue));
 
@@ -101,6 +123,9 @@ int main(int argc, char** argv) {
       wrong += out[size_t(i)].s[c] != sum[c];
     }
   }
+  for (int c = 0; c < 4; ++c) wrong += total.s[c] != sum[c];
+  std::printf("total read after the kernel ended: %s\n", read_start >= kernel_end ? "yes" : "no");
+  wrong += read_start < kernel_end;
   std::printf("host_out hash %016llx, %d values, last (%d, %d, %d, %d), wrong %d\n",
               fnv1a(out.data(), sizeof(cl_int4) * out.size()), count, sum[0], sum[1], sum[2],
               sum[3], wrong);
@@ -112,8 +137,10 @@ int main(int argc, char** argv) {
   std::printf("%s\n", wrong == 0 ? "PASSED" : "FAILED");
   clReleaseEvent(scale_done);
   clReleaseEvent(accumulate_done);
+  clReleaseEvent(read_done);
   clReleaseMemObject(host_in);
   clReleaseMemObject(host_out);
+  clReleaseMemObject(total_buf);
   clReleaseKernel(scale);
   clReleaseKernel(accumulate);
   clReleaseProgram(program);

@@ -17,10 +17,12 @@ __kernel void scale(__attribute__((intel_host_accessible, blocking)) __read_only
 
 __attribute__((task))
 __kernel void accumulate(
-    __attribute__((intel_host_accessible, blocking)) __write_only pipe int4 host_out, int count) {
+    __attribute__((intel_host_accessible, blocking)) __write_only pipe int4 host_out, int count,
+    __global int4* restrict total) {
   int4 sum = (int4)(0);
   for (int i = 0; i < count; ++i) {
     sum += read_channel_intel(scaled);
     write_pipe(host_out, &sum);
   }
+  total[0] = sum;  // after the last value the host reads: the host's buffer read must wait
 }

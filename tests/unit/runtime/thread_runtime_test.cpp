@@ -521,12 +521,12 @@ TEST(ThreadRuntime, AnAttachedHostStreamsThroughAKernelWhileItRuns) {
     int v = i;
     ASSERT_EQ(rt.channel(2, &ch.a, &v, sizeof v, -1), 1);
     // The kernel has all it needs for one value: host_read waits for it rather than failing.
-    ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v), 1);
+    ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v, 10s), 1);
     got.push_back(v);
   }
   // Now the kernel has ended and nothing more will come: the read fails at once.
   int v = -1;
-  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v), 0);
+  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v, 10s), 0);
   rt.detach_host();
   waiter.join();
   for (int i = 0; i < 100; ++i) EXPECT_EQ(got[size_t(i)], 2 * i);
@@ -543,11 +543,11 @@ TEST(ThreadRuntime, AHostReadFailsOnlyWhenTheKernelsWaitForTheHost) {
   });
   std::thread waiter([&] { EXPECT_THROW(rt.wait(), DeadlockError); });
   int v = 0;
-  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v), 0);  // echo waits for host_in
+  EXPECT_EQ(rt.host_read(&ch.b, &v, sizeof v, 10s), 0);  // echo waits for host_in
   // Attached, the host still may write: the run is not over, whatever the kernels wait for.
   v = 7;
   ASSERT_EQ(rt.channel(2, &ch.a, &v, sizeof v, -1), 1);
-  ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v), 1);
+  ASSERT_EQ(rt.host_read(&ch.b, &v, sizeof v, 10s), 1);
   EXPECT_EQ(v, 7);
   rt.give_up("read of host pipe host_out");  // the wait ends with the report
   waiter.join();
