@@ -55,6 +55,19 @@ struct _cl_command_queue {
   bool profiling() const { return properties & CL_QUEUE_PROFILING_ENABLE; }
 };
 
+// A pipe (clCreatePipe) has no storage. With CL_MEM_HOST_WRITE_ONLY or _READ_ONLY it is a host
+// pipe: bound to a kernel's intel_host_accessible pipe, the host writes or reads it value by
+// value (clWritePipeIntelFPGA, clReadPipeIntelFPGA) while that kernel runs.
+struct ClPipe {
+  cl_uint packet_bytes = 0, max_packets = 0;
+  std::deque<std::vector<std::byte>> left;  // written by a run that ended before the host read
+  // Written by the host before its kernel runs (up to max_packets, as the SDK's runtime keeps
+  // them); they go first when it starts.
+  std::deque<std::vector<std::byte>> early;
+  int unbound_calls = 0;    // calls in a row that found no kernel bound to it
+  std::string stream_name;  // the runs' name for it: its parameter's, made unique (set_kernel_arg)
+};
+
 struct _cl_mem {
   cl_icd_dispatch* dispatch = nullptr;
   ClCounted count;
@@ -71,19 +84,7 @@ struct _cl_mem {
   cl_uint map_count = 0;
   std::multimap<std::byte*, std::pair<size_t, cl_map_flags>> maps;  // mapped regions by pointer
   std::vector<std::pair<void (*)(cl_mem, void*), void*>> destructor_callbacks;
-  // A pipe (clCreatePipe) has no storage. With CL_MEM_HOST_WRITE_ONLY or _READ_ONLY it is a host
-  // pipe: bound to a kernel's intel_host_accessible pipe, the host writes or reads it value by
-  // value (clWritePipeIntelFPGA, clReadPipeIntelFPGA) while that kernel runs.
-  struct Pipe {
-    cl_uint packet_bytes = 0, max_packets = 0;
-    std::deque<std::vector<std::byte>> left;  // written by a run that ended before the host read
-    // Written by the host before its kernel runs (up to max_packets, as the SDK's runtime keeps
-    // them); they go first when it starts.
-    std::deque<std::vector<std::byte>> early;
-    int unbound_calls = 0;    // calls in a row that found no kernel bound to it
-    std::string stream_name;  // the runs' name for it: its parameter's, made unique (set_kernel_arg)
-  };
-  std::optional<Pipe> pipe;
+  std::optional<ClPipe> pipe;  // a pipe (clCreatePipe) has no storage
 };
 
 struct _cl_program {
