@@ -21,7 +21,6 @@ struct Analysis {
   KernelShape kernel;                     // of the kernel being estimated
   const ValueNumbers* numbers = nullptr;  // of that kernel; none: every computation is its own
 
-  const llvm::Value* leader(const llvm::Value* v) const { return numbers ? numbers->leader(v) : v; }
   bool repeats(const llvm::Instruction& inst) const { return numbers && numbers->repeats(inst); }
   const std::vector<const llvm::Instruction*>& repeats_of(const llvm::Instruction& inst) const {
     static const std::vector<const llvm::Instruction*> none;

@@ -67,8 +67,10 @@ KernelEstimate estimate_kernel(llvm::Function& f, const detail::Analysis& module
   llvm::TargetLibraryInfo libraries(library_info);
   llvm::AssumptionCache assumptions(f);
   llvm::ScalarEvolution se(f, libraries, assumptions, dominators, loops);
-  const detail::KernelSchedule schedule = detail::schedule_kernel(f, loops, dominators, se, a, k);
-  k.memories = detail::estimate_memories(f, loops, a);
+  detail::MemoriesEstimate memories = detail::estimate_memories(f, loops, a);
+  k.memories = std::move(memories.memories);
+  const detail::KernelSchedule schedule =
+      detail::schedule_kernel(f, loops, dominators, se, a, memories.port_limits, k);
   // Its ports and arbiter are priced; how often its accesses meet in a bank depends on the data.
   for (const MemoryEstimate& m : k.memories)
     if (m.arbitrated)
@@ -84,7 +86,7 @@ KernelEstimate estimate_kernel(llvm::Function& f, const detail::Analysis& module
   for (const auto& [source, r] : k.by_source) k.total += r;
   detail::estimate_kernel_fmax(f, a, k);
   detail::find_critical_loop(k);
-  detail::estimate_work_item_rate(k);
+  detail::estimate_work_item_rate(memories.port_limits, k);
   return k;
 }
 

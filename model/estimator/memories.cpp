@@ -13,9 +13,11 @@
 // memory attributes (Intel FPGA SDK for OpenCL Programming Guide 683342, 12.2) override what is
 // inferred: numbanks(N) banks the lowest dimension N ways (a group of accesses then needs one
 // port per bank for each N of its accesses); bankwidth(B) makes a bank word B bytes; singlepump
-// and doublepump force the pumping; numreadports / numwriteports the ports; register keeps the
-// array in registers (a mux per read, no M20K). Accesses the banking cannot prove to touch
-// different banks need an arbiter: the memory is stallable.
+// and doublepump force the pumping; numreadports / numwriteports the ports; max_replicates caps
+// the replicates; register keeps the array in registers (a mux per read, no M20K). Accesses the
+// banking cannot prove to touch different banks need an arbiter: the memory is stallable. A
+// level with more accesses than the ports the attributes leave takes turns at the ports: its II
+// is at least the turns (PortLimits, which the schedule applies).
 //
 // Private copies. A replicate holds a private copy of a __local memory for each work-group in
 // flight (Best Practices Guide 683521, 3.3). Barriers cut an NDRange kernel's pipeline into
@@ -212,22 +214,31 @@ int group_ports(const Group& g, size_t banks, bool forced) {
   return busiest;
 }
 
+// The ports per bank one loop level's accesses need.
+struct LevelPorts {
+  int reads = 0, writes = 0;
+};
+using PortDemand = std::map<const llvm::Loop*, LevelPorts>;
+
 // Ports per bank of the busiest level, at least one read and one write. A level with more than
 // one group of one direction in a banked memory: which bank each touches is not known, so they
 // share the banks through an arbiter.
-void set_ports(const Levels& levels, size_t banks, bool forced, MemoryEstimate& m) {
+PortDemand set_ports(const Levels& levels, size_t banks, bool forced, MemoryEstimate& m) {
+  PortDemand demand;
   for (const auto& [level, groups] : levels) {
-    int reads = 0, writes = 0, read_groups = 0, write_groups = 0;
+    LevelPorts& need = demand[level];
+    int read_groups = 0, write_groups = 0;
     for (const auto& [key, g] : groups) {
-      (g.load ? reads : writes) += group_ports(g, banks, forced);
+      (g.load ? need.reads : need.writes) += group_ports(g, banks, forced);
       (g.load ? read_groups : write_groups) += 1;
     }
     if (banks > 1 && (read_groups > 1 || write_groups > 1)) m.arbitrated = true;
-    m.reads_per_bank = std::max(m.reads_per_bank, reads);
-    m.writes_per_bank = std::max(m.writes_per_bank, writes);
+    m.reads_per_bank = std::max(m.reads_per_bank, need.reads);
+    m.writes_per_bank = std::max(m.writes_per_bank, need.writes);
   }
   m.reads_per_bank = std::max(m.reads_per_bank, 1);
   m.writes_per_bank = std::max(m.writes_per_bank, 1);
+  return demand;
 }
 
 // A replicate has one read and one write port; double pumped, four ports, at most three reads.
@@ -285,14 +296,16 @@ void apply_bankwidth(const Attributes& attributes, Levels& levels, MemoryEstimat
   m.words = std::max<uint64_t>(1, bytes / uint64_t(*width));
 }
 
-// The ports and pumping the kernel's attributes ask, over what the accesses imply.
+// The ports and pumping the kernel's attributes ask, over what the accesses imply:
+// numreadports / numwriteports set the ports, singlepump and doublepump the pumping, and
+// max_replicates caps the replicates (double pumped, unless singlepump, for the most ports).
 void apply_attributes(const Attributes& attributes, MemoryEstimate& m) {
   if (auto reads = attribute_value(attributes, "numreadports"); reads && *reads > 0)
     m.reads_per_bank = int(*reads);
   if (auto writes = attribute_value(attributes, "numwriteports"); writes && *writes > 0)
     m.writes_per_bank = int(*writes);
   set_replicates(m);
-  if (attributes.count("singlepump") && m.writes_per_bank <= 1) {
+  if (attributes.count("singlepump")) {
     m.double_pumped = false;
     m.replicates = m.single_pumped_replicates;
   }
@@ -300,12 +313,54 @@ void apply_attributes(const Attributes& attributes, MemoryEstimate& m) {
     m.double_pumped = true;
     m.replicates = m.double_pumped_replicates;
   }
+  if (auto most = attribute_value(attributes, "max_replicates");
+      most && *most > 0 && m.replicates > *most) {
+    const bool single = attributes.count("singlepump") > 0;
+    if (!single && m.double_pumped_replicates <= *most) {
+      m.double_pumped = true;
+      m.replicates = m.double_pumped_replicates;
+    } else {
+      m.double_pumped = !single;
+      m.replicates = int(*most);
+    }
+  }
   for (const auto& [name, values] : attributes) m.attributes.push_back(name);
+}
+
+// The ports per bank the memory has: a single-pumped replicate one read and one write port, a
+// double-pumped one four, of which each write takes one (a write goes to every replicate) and
+// the reads at most three; never more than the ports the attributes or the busiest level ask.
+LevelPorts ports_provided(const MemoryEstimate& m) {
+  if (!m.double_pumped) return {std::min(m.reads_per_bank, m.replicates), 1};
+  const int writes = std::clamp(m.writes_per_bank, 1, 3);
+  return {std::min(m.reads_per_bank, m.replicates * std::min(3, 4 - writes)), writes};
+}
+
+// Accesses of a level beyond the ports take turns: "fewer ports than memory access instructions
+// ... leads to arbitrated access [and] a high loop II" (Intel HLS Compiler Pro Best Practices
+// Guide 683152, 7.4); the II of that level is the turns its busiest direction needs.
+void add_port_limits(const PortDemand& demand, const MemoryEstimate& m, PortLimits& limits) {
+  if (m.implementation == "registers") return;  // a mux per read: as many reads as asked
+  const LevelPorts has = ports_provided(m);
+  for (const auto& [level, need] : demand) {
+    const int read_turns = (need.reads + has.reads - 1) / std::max(1, has.reads);
+    const int write_turns = (need.writes + has.writes - 1) / std::max(1, has.writes);
+    const int ii = std::max(read_turns, write_turns);
+    PortLimit& limit = limits[level];
+    if (ii <= limit.ii) continue;
+    limit.ii = ii;
+    limit.reason = fmt::format(
+        "{} reads and {} writes per bank of {} share its {} read and {} write ports ({} {} "
+        "replicate{}): arbitrated, one access per port a cycle",
+        need.reads, need.writes, m.name, has.reads, has.writes, m.replicates,
+        m.double_pumped ? "double-pumped" : "single-pumped", m.replicates == 1 ? "" : "s");
+  }
 }
 
 MemoryEstimate estimate_memory(const llvm::Value& object,
                                const std::vector<const llvm::Instruction*>& sites,
-                               const llvm::LoopInfo& loops, int barriers, const Analysis& a) {
+                               const llvm::LoopInfo& loops, int barriers, const Analysis& a,
+                               PortLimits& limits) {
   MemoryEstimate m;
   if (a.kernel.ndrange && is_work_group_memory(object)) m.private_copies = barriers + 1;
   if (!sites.empty()) m.location = line_of(*sites.front());
@@ -319,7 +374,7 @@ MemoryEstimate estimate_memory(const llvm::Value& object,
   const auto numbanks = attribute_value(attributes, "numbanks");
   const size_t banks = numbanks && *numbanks > 0 ? size_t(*numbanks) : banks_of(levels);
   m.banks = int(banks);
-  set_ports(levels, banks, numbanks.has_value(), m);
+  const PortDemand demand = set_ports(levels, banks, numbanks.has_value(), m);
   apply_attributes(attributes, m);
   if (attributes.count("register")) {
     m.implementation = "registers";
@@ -327,18 +382,20 @@ MemoryEstimate estimate_memory(const llvm::Value& object,
   } else {
     set_cost(a, m);
   }
+  add_port_limits(demand, m, limits);
   return m;
 }
 
 }  // namespace
 
-std::vector<MemoryEstimate> estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
-                                              const Analysis& a) {
-  std::vector<MemoryEstimate> memories;
+MemoriesEstimate estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
+                                   const Analysis& a) {
+  MemoriesEstimate estimate;
   const int barriers = barriers_in(f);
   for (const auto& [object, list] : access_sites(f, a))
-    memories.push_back(estimate_memory(*object, list, loops, barriers, a));
-  return memories;
+    estimate.memories.push_back(
+        estimate_memory(*object, list, loops, barriers, a, estimate.port_limits));
+  return estimate;
 }
 
 }  // namespace threefold::model::detail

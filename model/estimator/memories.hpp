@@ -3,6 +3,8 @@
 // its banking, its read and write ports per bank, its replicates (single or double pumped) and
 // their cost in M20K blocks, bits and port logic. Internal to the estimator.
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "estimator/analysis.hpp"
@@ -10,6 +12,7 @@
 
 namespace llvm {
 class Function;
+class Loop;
 class LoopInfo;
 class Value;
 }  // namespace llvm
@@ -23,8 +26,20 @@ double m20k_blocks_for(uint64_t depth, int width, const Device& device);
 // read-modify-write is a register's feedback, not a memory's).
 bool private_array_in_registers(const llvm::Value& object, const Analysis& a);
 
-// One estimate per on-chip memory `f` touches (in the order of its first access).
-std::vector<MemoryEstimate> estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
-                                              const Analysis& a);
+// A loop level whose accesses to a memory outnumber the ports it has: they take turns through
+// an arbiter, so an iteration (or, outside every loop, a work-item) starts every `ii` cycles.
+struct PortLimit {
+  int ii = 1;
+  std::string reason;
+};
+using PortLimits = std::map<const llvm::Loop*, PortLimit>;  // nullptr: the straight-line code
+
+struct MemoriesEstimate {
+  std::vector<MemoryEstimate> memories;  // one per on-chip memory, in the order of first access
+  PortLimits port_limits;                // the slowest memory's, per level
+};
+
+MemoriesEstimate estimate_memories(const llvm::Function& f, const llvm::LoopInfo& loops,
+                                   const Analysis& a);
 
 }  // namespace threefold::model::detail

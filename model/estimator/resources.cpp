@@ -251,6 +251,7 @@ Resources loop_state(const llvm::LoopInfo& loops, const Analysis& a,
         p = it == next.end() ? nullptr : it->second;
       }
       const int width = bits_of(head.getType(), a.layout) * a.kernel.simd_work_items;
+      Resources held;
       int run = 0;  // untapped words since the last tap
       for (size_t i = 0; i < chain.size(); ++i) {
         const llvm::PHINode* taker = i == 0 ? nullptr : chain[i - 1];
@@ -260,14 +261,13 @@ Resources loop_state(const llvm::LoopInfo& loops, const Analysis& a,
           ++run;
           continue;
         }
-        state += delay_line(run, width, a);
-        by_line[line] += delay_line(run, width, a);
+        held += delay_line(run, width, a);
         run = 0;
-        state.registers += width;
-        by_line[line].registers += width;
+        held.registers += width;
       }
-      state += delay_line(run, width, a);
-      by_line[line] += delay_line(run, width, a);
+      held += delay_line(run, width, a);
+      state += held;
+      by_line[line] += held;
     }
     // A ring of shifting values (no head) is registers, one per value.
     for (const llvm::PHINode& phi : loop->getHeader()->phis())

@@ -222,6 +222,14 @@ void limit_by_concurrency(const llvm::Loop& loop, const LevelSchedule& s, const 
       *n, latency);
 }
 
+// Accesses to one memory beyond its ports take turns (memories.hpp).
+void limit_by_ports(const llvm::Loop& loop, const PortLimits& ports, IiLimit& limit) {
+  const auto it = ports.find(&loop);
+  if (it == ports.end() || it->second.ii <= limit.ii) return;
+  limit.ii = it->second.ii;
+  limit.reason = it->second.reason;
+}
+
 bool has_channel_operation(const LevelSchedule& s) {
   return std::any_of(s.order.begin(), s.order.end(), [](const llvm::Instruction* inst) {
     return is_channel_class(op_class(*inst));
@@ -229,7 +237,8 @@ bool has_channel_operation(const LevelSchedule& s) {
 }
 
 IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
-                            llvm::ScalarEvolution& se, const llvm::Function& f, const Analysis& a) {
+                            llvm::ScalarEvolution& se, const llvm::Function& f, const Analysis& a,
+                            const PortLimits& ports) {
   IiLimit limit;
   // In an NDRange kernel the next work-items' iterations fill a recurrence's cycles: one
   // work-item's loop-carried register does not hold the pipeline.
@@ -239,6 +248,7 @@ IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
     limit_by_registers(loop, s, a, limit);
   // #pragma ivdep: the user vouches that no iteration's memory access depends on another's.
   if (!loop_property(loop, loop_ivdep_metadata)) limit_by_memory(loop, s, se, f, a, limit);
+  limit_by_ports(loop, ports, limit);
   limit_by_pragma(loop, limit);
   limit_by_concurrency(loop, s, a, limit);
   if (loop_property(loop, loop_no_pipelining_metadata) && std::max(1, s.latency) > limit.ii) {
@@ -258,7 +268,7 @@ IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
 
 LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm::Function& f,
                            const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
-                           const Analysis& a) {
+                           const Analysis& a, const PortLimits& ports) {
   LoopEstimate e;
   e.kernel = f.getName().str();
   e.depth = int(loop.getLoopDepth());
@@ -267,7 +277,7 @@ LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm:
   e.latency_cycles = std::max(1, s.latency);
   if (const llvm::Loop* parent = loop.getParentLoop(); parent && parent->getLoopLatch())
     e.conditional = !dominators.dominates(loop.getHeader(), parent->getLoopLatch());
-  IiLimit limit = initiation_interval(loop, s, se, f, a);
+  IiLimit limit = initiation_interval(loop, s, se, f, a, ports);
   e.ii = limit.ii;
   e.ii_reason = std::move(limit.reason);
   if (const auto n = loop_property(loop, "threefold.speculated_iterations"); n && *n > 0)
@@ -328,7 +338,7 @@ void add_to_event(const KernelEstimate& k, const LoopEstimate& s, double& cycles
 
 KernelSchedule schedule_kernel(llvm::Function& f, const llvm::LoopInfo& loops,
                                const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
-                               const Analysis& a, KernelEstimate& k) {
+                               const Analysis& a, const PortLimits& ports, KernelEstimate& k) {
   KernelSchedule schedule;
   schedule.straight_line = schedule_level(own_blocks(nullptr, loops, f), a);
   k.straight_line_latency_cycles = std::max(1, schedule.straight_line.latency);
@@ -338,7 +348,7 @@ KernelSchedule schedule_kernel(llvm::Function& f, const llvm::LoopInfo& loops,
     index_of[loop] = k.loops.size();
     if (const llvm::Loop* parent = loop->getParentLoop())
       k.loops[index_of[parent]].subloops.push_back(k.loops.size());
-    k.loops.push_back(estimate_loop(*loop, s, f, dominators, se, a));
+    k.loops.push_back(estimate_loop(*loop, s, f, dominators, se, a, ports));
     // The schedule runs a subloop's invocations one after the other: max_interleaving 1.
     if (const auto n = loop_property(*loop, "threefold.max_interleaving"); n && *n != 1)
       k.unmodelled.push_back(fmt::format(
@@ -356,11 +366,12 @@ KernelSchedule schedule_kernel(llvm::Function& f, const llvm::LoopInfo& loops,
   return schedule;
 }
 
-void estimate_work_item_rate(KernelEstimate& k) {
+void estimate_work_item_rate(const PortLimits& ports, KernelEstimate& k) {
   if (!k.ndrange) return;
   // Work-items follow each other through the pipeline; a loop of a work-item takes trip x II of
-  // its slots (its latency overlaps the next work-items').
-  double slots = 1;
+  // its slots (its latency overlaps the next work-items'), and code outside loops one slot, or
+  // the turns its accesses take at a memory's ports.
+  double loop_slots = 0;
   std::string limit;
   for (const LoopEstimate& l : k.loops) {
     if (l.depth != 1 || l.conditional) continue;
@@ -369,17 +380,21 @@ void estimate_work_item_rate(KernelEstimate& k) {
           fmt::format("the loop at {} has a data-dependent trip count", l.location);
       return;
     }
-    const double loop_slots = l.cycles_per_invocation ? *l.cycles_per_invocation - l.latency_cycles
-                                                      : double(*l.trip_count) * l.ii;
-    slots += loop_slots;
+    loop_slots += l.cycles_per_invocation ? *l.cycles_per_invocation - l.latency_cycles
+                                          : double(*l.trip_count) * l.ii;
     limit = fmt::format("the loop at {} ({} trips at II {})", l.location, *l.trip_count, l.ii);
   }
-  if (slots > 1) slots -= 1;  // the loops' slots replace the straight line's one
-  k.work_items_per_cycle = double(k.simd_work_items) / slots;
+  const auto straight = ports.find(nullptr);
+  const int straight_slots = straight == ports.end() ? 1 : straight->second.ii;
+  if (double(straight_slots) > loop_slots) {
+    loop_slots = straight_slots;
+    limit = straight_slots > 1 ? straight->second.reason : "";
+  }
+  k.work_items_per_cycle = double(k.simd_work_items) / loop_slots;
   k.work_items_reason =
       limit.empty()
           ? fmt::format("one work-item per cycle per SIMD lane ({} lanes)", k.simd_work_items)
-          : fmt::format("{} slots per work-item: {}", slots, limit);
+          : fmt::format("{} slots per work-item: {}", loop_slots, limit);
 }
 
 void find_critical_loop(KernelEstimate& k) {

@@ -9,6 +9,7 @@
 
 #include "estimator/analysis.hpp"
 #include "estimator/estimate.hpp"
+#include "estimator/memories.hpp"
 
 namespace llvm {
 class DominatorTree;
@@ -35,16 +36,18 @@ struct KernelSchedule {
 // Cycles an operation takes, from the cost model; 0 for what costs nothing.
 int latency_of(const llvm::Instruction& inst, const Analysis& a);
 
-// Fills k.loops and k.straight_line_latency_cycles; returns the schedules they came from.
+// Fills k.loops and k.straight_line_latency_cycles; returns the schedules they came from. A
+// loop's II is at least what its memories' ports allow (`ports`).
 KernelSchedule schedule_kernel(llvm::Function& f, const llvm::LoopInfo& loops,
                                const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
-                               const Analysis& a, KernelEstimate& k);
+                               const Analysis& a, const PortLimits& ports, KernelEstimate& k);
 
 // k.critical_loop, the outermost data-dependent loop (the event loop), and the cycles of one of
 // its iterations (k.cycles_per_event, with what conditional subloops add in the note).
 void find_critical_loop(KernelEstimate& k);
 
-// An NDRange kernel's work-items per cycle (k.work_items_per_cycle) and what limits them.
-void estimate_work_item_rate(KernelEstimate& k);
+// An NDRange kernel's work-items per cycle (k.work_items_per_cycle) and what limits them: its
+// loops, or the ports its code outside loops shares.
+void estimate_work_item_rate(const PortLimits& ports, KernelEstimate& k);
 
 }  // namespace threefold::model::detail

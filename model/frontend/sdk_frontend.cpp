@@ -200,6 +200,14 @@ class LoopPragmaHandler : public clang::PragmaHandler {
     clang::Token token;
     pp.Lex(token);
     while (token.isNot(clang::tok::eod)) {
+      // aoc's loop pragmas count cycles, iterations or distances: a negative one is an error,
+      // never its absolute value.
+      if (token.is(clang::tok::minus) && !pragma.value) {
+        const unsigned id = pp.getDiagnostics().getCustomDiagID(
+            clang::DiagnosticsEngine::Error, "the value of '#pragma %0' must not be negative");
+        pp.Diag(token.getLocation(), id) << pragma.name;
+        pragma.value = -1;
+      }
       if (token.is(clang::tok::numeric_constant) && !pragma.value) {
         const std::string text = pp.getSpelling(token);
         try {

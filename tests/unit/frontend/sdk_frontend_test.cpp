@@ -168,6 +168,16 @@ TEST(SdkFrontend, RefusesWhatTheSdkRefusesAsADiagnosticAtItsLine) {
       << text;
 }
 
+TEST(SdkFrontend, RefusesANegativeLoopPragmaValueAtItsColumn) {
+  const std::string text = refusal_of("negative_pragma.cl");
+  EXPECT_EQ(text.rfind(sdk_kernel("negative_pragma.cl").string() +
+                           ":6:25: error: the value of '#pragma max_concurrency' must not be "
+                           "negative",
+                       0),
+            0u)
+      << text;
+}
+
 // What fuzzing found (tests/fuzz/regressions/frontend/): each input is refused with diagnostics
 // or compiles; none crashes. The fuzz build runs them under the sanitizers as well.
 TEST(SdkFrontend, FuzzFindingsAreRefusedNotCrashes) {

@@ -355,6 +355,59 @@ TEST(EstimatorSensitivity, MaxConcurrencyStretchesTheIiToTheLatencyOverN) {
   }
 }
 
+// local_ports.cl: four reads and WRITES writes an iteration in one bank, ports set by attributes.
+TEST(EstimatorSensitivity, AccessesBeyondTheirMemorysPortsTakeTurnsAndRaiseTheIi) {
+  struct Case {
+    std::map<std::string, std::string> defines;
+    int fill_ii, read_ii;  // the loop writing the table, the loop reading it
+    bool double_pumped;
+    int replicates;
+  };
+  const std::vector<Case> cases = {
+      {{}, 1, 1, true, 2},                                               // 3 reads per replicate
+      {{{"SINGLEPUMP", "1"}}, 1, 1, false, 4},                           // a replicate per read
+      {{{"NUMREADPORTS", "2"}}, 1, 2, true, 1},                          // 4 reads, 2 ports
+      {{{"MAX_REPLICATES", "1"}}, 1, 2, true, 1},                        // 4 reads, 3 ports
+      {{{"MAX_REPLICATES", "1"}, {"SINGLEPUMP", "1"}}, 1, 4, false, 1},  // 4 reads, 1 port
+      {{{"WRITES", "2"}}, 1, 1, true, 2},                                // 2 writes, 2 reads each
+      {{{"WRITES", "2"}, {"SINGLEPUMP", "1"}}, 2, 1, false, 4},          // 2 writes, 1 port
+  };
+  for (const Case& c : cases) {
+    std::string name;
+    for (const auto& [key, value] : c.defines) name += key + "=" + value + " ";
+    SCOPED_TRACE(name);
+    const KernelEstimate k = only_kernel(estimate("local_ports.cl", c.defines));
+    ASSERT_EQ(k.loops.size(), 2u);
+    ASSERT_EQ(k.memories.size(), 1u);
+    EXPECT_EQ(k.memories[0].double_pumped, c.double_pumped);
+    EXPECT_EQ(k.memories[0].replicates, c.replicates);
+    EXPECT_EQ(k.loops[0].ii, c.fill_ii);
+    EXPECT_EQ(k.loops[1].ii, c.read_ii);
+    for (const LoopEstimate& l : k.loops) {
+      if (l.ii > 1) {
+        EXPECT_NE(l.ii_reason.find("arbitrated"), std::string::npos) << l.ii_reason;
+      }
+    }
+    // The turns cost cycles: 1,024 / WRITES fills, n reads (unknown trips).
+    const double fill_trips = 1024.0 / (c.defines.count("WRITES") ? 2 : 1);
+    ASSERT_TRUE(k.loops[0].cycles_per_invocation.has_value());
+    EXPECT_DOUBLE_EQ(*k.loops[0].cycles_per_invocation,
+                     fill_trips * c.fill_ii + k.loops[0].latency_cycles);
+  }
+}
+
+TEST(EstimatorSensitivity, AnNdrangeKernelsWorkItemsTakeTurnsAtASharedPort) {
+  const KernelEstimate own = only_kernel(estimate("local_ports_ndrange.cl"));
+  const KernelEstimate shared =
+      only_kernel(estimate("local_ports_ndrange.cl", {{"SHARED_PORT", "1"}}));
+  ASSERT_TRUE(own.work_items_per_cycle.has_value());
+  ASSERT_TRUE(shared.work_items_per_cycle.has_value());
+  EXPECT_DOUBLE_EQ(*own.work_items_per_cycle, 1.0);
+  EXPECT_DOUBLE_EQ(*shared.work_items_per_cycle, 0.25);
+  EXPECT_NE(shared.work_items_reason.find("arbitrated"), std::string::npos)
+      << shared.work_items_reason;
+}
+
 TEST(EstimatorSensitivity, WhatTheCostModelDoesNotKnowIsListedWithItsLine) {
   const KernelEstimate k = only_kernel(estimate("unmodelled.cl"));
   ASSERT_EQ(k.unmodelled.size(), 1u);
