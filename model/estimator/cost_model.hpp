@@ -62,6 +62,8 @@ struct Device {
   double alms = 0, registers = 0, m20k_blocks = 0, m20k_bits_per_block = 0, dsp_blocks = 0;
   std::vector<std::array<int, 2>> m20k_shapes;  // depth, width
   double register_fifo_max_bits = 0;
+  // Registers an ALM with logic keeps; the rest pack registers / alms to an ALM of their own.
+  double registers_per_logic_alm = 0;
   double kernel_clock_limit_mhz = 0;
   // The design's clock below its slowest stage: a loss per utilisation above the knee, and per
   // doubling of the global-memory LSUs beyond a count.

@@ -84,6 +84,10 @@ KernelEstimate estimate_kernel(llvm::Function& f, const detail::Analysis& module
   k.by_source = std::move(resources.by_category);
   k.by_line = std::move(resources.by_line);
   for (const auto& [source, r] : k.by_source) k.total += r;
+  if (const double alms = detail::register_only_alms(k.total, a); alms > 0) {
+    k.by_source["register-only ALMs"].alms = alms;
+    k.total.alms += alms;
+  }
   detail::estimate_kernel_fmax(f, a, k);
   detail::find_critical_loop(k);
   detail::estimate_work_item_rate(memories.port_limits, k);

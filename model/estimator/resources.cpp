@@ -319,4 +319,11 @@ SourceResources resources_by_source(const llvm::Function& f, const llvm::LoopInf
   return s;
 }
 
+double register_only_alms(const Resources& total, const Analysis& a) {
+  const double kept = total.alms * a.device.registers_per_logic_alm;
+  if (total.registers <= kept || a.device.alms <= 0) return 0;
+  const double registers_per_alm = a.device.registers / a.device.alms;
+  return std::ceil((total.registers - kept) / registers_per_alm);
+}
+
 }  // namespace threefold::model::detail

@@ -33,4 +33,9 @@ SourceResources resources_by_source(const llvm::Function& f, const llvm::LoopInf
                                     const std::vector<MemoryEstimate>& memories,
                                     const std::vector<LsuEstimate>& lsus, const Analysis& a);
 
+// The ALMs that hold only registers: the registers of `total` beyond those its logic ALMs keep
+// (Device::registers_per_logic_alm each), packed as densely as the device allows (registers per
+// ALM); 0 when the logic holds them all.
+double register_only_alms(const Resources& total, const Analysis& a);
+
 }  // namespace threefold::model::detail

@@ -211,6 +211,32 @@ TEST(EstimatorSensitivity, ALongShiftRegisterLivesInBlockRam) {
   EXPECT_DOUBLE_EQ(tapped.by_source.at("loop state").registers, 1023.0 * 32 + 32);
 }
 
+// Registers beyond the two an ALM with logic keeps take ALMs of their own, four to an ALM.
+TEST(EstimatorSensitivity, RegistersBeyondWhatTheLogicHoldsTakeAlmsOfTheirOwn) {
+  const Device device = Device::find("stratixv");
+  ASSERT_DOUBLE_EQ(device.registers_per_logic_alm, 2);
+  ASSERT_DOUBLE_EQ(device.registers / device.alms, 4);
+  const auto register_only = [](const KernelEstimate& k) {
+    const auto it = k.by_source.find("register-only ALMs");
+    if (it == k.by_source.end()) return 0.0;
+    EXPECT_EQ(it->second.registers, 0);  // the registers are counted where they are
+    return it->second.alms;
+  };
+  const auto check = [&](const KernelEstimate& k) {
+    const double logic = k.total.alms - register_only(k);
+    EXPECT_DOUBLE_EQ(register_only(k),
+                     std::max(0.0, std::ceil((k.total.registers - 2 * logic) / 4)));
+  };
+  // 16 taps, and 1,024 taps read every cycle: 32 Kbit more of registers, an adder per tap.
+  const KernelEstimate short_one = only_kernel(estimate("shift_register.cl", {{"TAPS", "16"}}));
+  const KernelEstimate tapped =
+      only_kernel(estimate("shift_register.cl", {{"TAPS", "1024"}, {"READ_ALL", "1"}}));
+  check(short_one);
+  check(tapped);
+  EXPECT_GT(register_only(short_one), 0);  // the LSUs' registers outnumber the logic's two each
+  EXPECT_GT(register_only(tapped), 2 * register_only(short_one));
+}
+
 TEST(EstimatorSensitivity, AnInt64MultiplyTakesTheDspBlocksOfItsMode) {
   const auto blocks_for = [](int bits) {
     for (const auto& [up_to, blocks] : stratixv().op("multiply").dsp_blocks_by_width)
