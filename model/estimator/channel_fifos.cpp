@@ -15,6 +15,7 @@
 #include "estimator/ir_facts.hpp"
 #include "estimator/ir_queries.hpp"
 #include "estimator/memories.hpp"
+#include "estimator/resources.hpp"
 #include "frontend/channel_lowering.hpp"
 
 namespace threefold::model::detail {
@@ -69,6 +70,7 @@ void implement(ChannelEstimate& c, const Analysis& a) {
   }
   c.resources.alms += a.costs.fifo_control_alms;
   c.resources.registers += a.costs.fifo_control_registers;
+  c.resources.alms += register_only_alms(c.resources, a);
 }
 
 }  // namespace

@@ -186,6 +186,11 @@ Device Device::load(const std::filesystem::path& path) {
   for (const auto& shape : j.at("m20k_shapes").at("value"))
     d.m20k_shapes.push_back({shape[0], shape[1]});
   d.register_fifo_max_bits = value_of(j, "register_fifo_max_bits");
+  // Required: without it every register would cost a quarter of an ALM of its own.
+  if (!j.contains("registers_per_logic_alm"))
+    throw std::runtime_error(path.string() +
+                             ": no registers_per_logic_alm (the registers an ALM with logic "
+                             "keeps; 2 on Stratix V and Arria 10)");
   d.registers_per_logic_alm = value_of(j, "registers_per_logic_alm");
   d.kernel_clock_limit_mhz = value_of(j, "kernel_clock_limit_mhz");
   if (j.contains("fmax_derating")) {

@@ -71,6 +71,10 @@ KernelEstimate estimate_kernel(llvm::Function& f, const detail::Analysis& module
   k.memories = std::move(memories.memories);
   const detail::KernelSchedule schedule =
       detail::schedule_kernel(f, loops, dominators, se, a, memories.port_limits, k);
+  // Code outside loops runs once in a single-work-item kernel: its turns at a port are latency.
+  if (const auto straight = memories.port_limits.find(nullptr);
+      !k.ndrange && straight != memories.port_limits.end())
+    k.straight_line_latency_cycles += straight->second.ii - 1;
   // Its ports and arbiter are priced; how often its accesses meet in a bank depends on the data.
   for (const MemoryEstimate& m : k.memories)
     if (m.arbitrated)

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <string>
@@ -193,22 +194,37 @@ Levels group_accesses(const std::vector<const llvm::Instruction*>& sites,
   return levels;
 }
 
-size_t banks_of(const Levels& levels) {
+// The banking: as many banks as the widest group has accesses, the bank the word index over the
+// stride of that group's offsets (1 when the banking is forced: the lowest bits).
+struct Banking {
   size_t banks = 1;
+  int64_t stride = 1;
+  bool forced = false;
+};
+
+Banking infer_banking(const Levels& levels) {
+  Banking b;
   for (const auto& [level, groups] : levels)
-    for (const auto& [key, g] : groups) banks = std::max(banks, g.offsets.size());
-  return banks;
+    for (const auto& [key, g] : groups) {
+      if (g.offsets.size() <= b.banks) continue;
+      b.banks = g.offsets.size();
+      int64_t stride = 0;
+      for (const int64_t offset : g.offsets) stride = std::gcd(stride, offset - *g.offsets.begin());
+      b.stride = std::max<int64_t>(1, stride);
+    }
+  return b;
 }
 
-// The ports per bank a group needs. Banking the compiler infers picks its bank bits so that a
-// group as wide as the banking gets a bank per access (one port each); any other group, a port
-// per access. Banking forced by numbanks uses the lowest bits of the word index: the busiest
-// bank's share of the group's accesses.
-int group_ports(const Group& g, size_t banks, bool forced) {
-  if (!forced) return g.offsets.size() == banks ? 1 : int(g.offsets.size());
+// The ports per bank a group needs: its busiest bank's share of its accesses (which bank a group
+// starts in is not known, but its accesses' banks differ as their offsets do).
+int group_ports(const Group& g, const Banking& b) {
+  if (!b.forced && g.offsets.size() == b.banks) return 1;
+  const auto banks = int64_t(b.banks);
   std::map<int64_t, int> per_bank;
-  for (const int64_t offset : g.offsets)
-    per_bank[((offset % int64_t(banks)) + int64_t(banks)) % int64_t(banks)] += 1;
+  for (const int64_t offset : g.offsets) {
+    const int64_t word = offset >= 0 ? offset / b.stride : -((-offset + b.stride - 1) / b.stride);
+    per_bank[((word % banks) + banks) % banks] += 1;
+  }
   int busiest = 0;
   for (const auto& [bank, count] : per_bank) busiest = std::max(busiest, count);
   return busiest;
@@ -223,16 +239,16 @@ using PortDemand = std::map<const llvm::Loop*, LevelPorts>;
 // Ports per bank of the busiest level, at least one read and one write. A level with more than
 // one group of one direction in a banked memory: which bank each touches is not known, so they
 // share the banks through an arbiter.
-PortDemand set_ports(const Levels& levels, size_t banks, bool forced, MemoryEstimate& m) {
+PortDemand set_ports(const Levels& levels, const Banking& banking, MemoryEstimate& m) {
   PortDemand demand;
   for (const auto& [level, groups] : levels) {
     LevelPorts& need = demand[level];
     int read_groups = 0, write_groups = 0;
     for (const auto& [key, g] : groups) {
-      (g.load ? need.reads : need.writes) += group_ports(g, banks, forced);
+      (g.load ? need.reads : need.writes) += group_ports(g, banking);
       (g.load ? read_groups : write_groups) += 1;
     }
-    if (banks > 1 && (read_groups > 1 || write_groups > 1)) m.arbitrated = true;
+    if (banking.banks > 1 && (read_groups > 1 || write_groups > 1)) m.arbitrated = true;
     m.reads_per_bank = std::max(m.reads_per_bank, need.reads);
     m.writes_per_bank = std::max(m.writes_per_bank, need.writes);
   }
@@ -372,9 +388,10 @@ MemoryEstimate estimate_memory(const llvm::Value& object,
   Levels levels = group_accesses(sites, loops, a);
   apply_bankwidth(attributes, levels, m);
   const auto numbanks = attribute_value(attributes, "numbanks");
-  const size_t banks = numbanks && *numbanks > 0 ? size_t(*numbanks) : banks_of(levels);
-  m.banks = int(banks);
-  const PortDemand demand = set_ports(levels, banks, numbanks.has_value(), m);
+  Banking banking = infer_banking(levels);
+  if (numbanks && *numbanks > 0) banking = {size_t(*numbanks), 1, true};
+  m.banks = int(banking.banks);
+  const PortDemand demand = set_ports(levels, banking, m);
   apply_attributes(attributes, m);
   if (attributes.count("register")) {
     m.implementation = "registers";

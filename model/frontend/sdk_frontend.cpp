@@ -197,18 +197,29 @@ class LoopPragmaHandler : public clang::PragmaHandler {
     pragma.name = getName().str();
     const clang::PresumedLoc loc = pp.getSourceManager().getPresumedLoc(first.getLocation());
     if (loc.isValid()) pragma.location = {loc.getFilename(), loc.getLine(), loc.getColumn()};
+    // aoc's loop pragmas count cycles, iterations or distances: one non-negative integer
+    // literal, never the first number of an expression nor the absolute value of a negative one.
+    bool refused = false;
+    const auto refuse = [&](const clang::Token& at, unsigned id) {
+      if (refused) return;
+      refused = true;
+      pp.Diag(at.getLocation(), id) << pragma.name;
+    };
+    auto& diagnostics = pp.getDiagnostics();
+    const unsigned negative = diagnostics.getCustomDiagID(
+        clang::DiagnosticsEngine::Error, "the value of '#pragma %0' must not be negative");
+    const unsigned not_a_literal = diagnostics.getCustomDiagID(
+        clang::DiagnosticsEngine::Error, "the value of '#pragma %0' must be one integer literal");
     clang::Token token;
     pp.Lex(token);
     while (token.isNot(clang::tok::eod)) {
-      // aoc's loop pragmas count cycles, iterations or distances: a negative one is an error,
-      // never its absolute value.
+      const bool arithmetic = token.isOneOf(clang::tok::minus, clang::tok::plus, clang::tok::star,
+                                            clang::tok::slash, clang::tok::percent);
       if (token.is(clang::tok::minus) && !pragma.value) {
-        const unsigned id = pp.getDiagnostics().getCustomDiagID(
-            clang::DiagnosticsEngine::Error, "the value of '#pragma %0' must not be negative");
-        pp.Diag(token.getLocation(), id) << pragma.name;
-        pragma.value = -1;
-      }
-      if (token.is(clang::tok::numeric_constant) && !pragma.value) {
+        refuse(token, negative);
+      } else if (pragma.value && (arithmetic || token.is(clang::tok::numeric_constant))) {
+        refuse(token, not_a_literal);
+      } else if (token.is(clang::tok::numeric_constant) && !pragma.value) {
         const std::string text = pp.getSpelling(token);
         try {
           pragma.value = std::stoll(text, nullptr, 0);

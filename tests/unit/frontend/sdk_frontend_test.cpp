@@ -140,9 +140,9 @@ TEST(SdkFrontend, RefusesAChannelIndexUnknownAtCompileTime) {
 
 // The front end's error text for a kernel file it must refuse; empty (and a failure) if it
 // compiles.
-std::string refusal_of(const char* name) {
+std::string refusal_of(const char* name, std::map<std::string, std::string> defines = {}) {
   try {
-    compile(name);
+    compile(name, std::move(defines));
   } catch (const FrontendError& e) {
     return e.what();
   }
@@ -171,11 +171,27 @@ TEST(SdkFrontend, RefusesWhatTheSdkRefusesAsADiagnosticAtItsLine) {
 TEST(SdkFrontend, RefusesANegativeLoopPragmaValueAtItsColumn) {
   const std::string text = refusal_of("negative_pragma.cl");
   EXPECT_EQ(text.rfind(sdk_kernel("negative_pragma.cl").string() +
-                           ":6:25: error: the value of '#pragma max_concurrency' must not be "
+                           ":9:25: error: the value of '#pragma max_concurrency' must not be "
                            "negative",
                        0),
             0u)
       << text;
+}
+
+// Not the first number of an expression (`3-4`, `(1-2)`, `2 -1`): refused where the macro that
+// holds it is used.
+TEST(SdkFrontend, RefusesALoopPragmaValueThatIsNotOneLiteral) {
+  for (const char* value : {"3-4", "(1-2)", "2 -1"}) {
+    SCOPED_TRACE(value);
+    const std::string text = refusal_of("negative_pragma.cl", {{"VALUE", value}});
+    EXPECT_EQ(text.rfind(sdk_kernel("negative_pragma.cl").string() +
+                             ":9:25: error: the value of '#pragma max_concurrency' must be one "
+                             "integer literal",
+                         0),
+              0u)
+        << text;
+  }
+  EXPECT_NO_THROW(compile("negative_pragma.cl", {{"VALUE", "2"}}));
 }
 
 // What fuzzing found (tests/fuzz/regressions/frontend/): each input is refused with diagnostics

@@ -237,6 +237,19 @@ TEST(EstimatorSensitivity, RegistersBeyondWhatTheLogicHoldsTakeAlmsOfTheirOwn) {
   EXPECT_GT(register_only(tapped), 2 * register_only(short_one));
 }
 
+// A channel FIFO in registers packs like a kernel's registers: two per ALM of its control logic,
+// the rest four to an ALM.
+TEST(EstimatorSensitivity, AChannelInRegistersTakesRegisterOnlyAlms) {
+  const DesignEstimate d = estimate("register_channel.cl");
+  ASSERT_EQ(d.channels.size(), 1u);
+  const ChannelEstimate& c = d.channels[0];
+  ASSERT_EQ(c.implementation, "registers");
+  const double control = stratixv().fifo_control_alms;
+  EXPECT_DOUBLE_EQ(c.resources.registers, 32.0 * 32 + stratixv().fifo_control_registers);
+  EXPECT_DOUBLE_EQ(c.resources.alms,
+                   control + std::ceil((c.resources.registers - 2 * control) / 4));
+}
+
 TEST(EstimatorSensitivity, AnInt64MultiplyTakesTheDspBlocksOfItsMode) {
   const auto blocks_for = [](int bits) {
     for (const auto& [up_to, blocks] : stratixv().op("multiply").dsp_blocks_by_width)
@@ -397,6 +410,8 @@ TEST(EstimatorSensitivity, AccessesBeyondTheirMemorysPortsTakeTurnsAndRaiseTheIi
       {{{"MAX_REPLICATES", "1"}, {"SINGLEPUMP", "1"}}, 1, 4, false, 1},  // 4 reads, 1 port
       {{{"WRITES", "2"}}, 1, 1, true, 2},                                // 2 writes, 2 reads each
       {{{"WRITES", "2"}, {"SINGLEPUMP", "1"}}, 2, 1, false, 4},          // 2 writes, 1 port
+      // 4 writes: a double-pumped replicate has 4 ports and a read needs one; 3 writes a cycle.
+      {{{"WRITES", "4"}}, 2, 1, true, 4},
   };
   for (const Case& c : cases) {
     std::string name;
@@ -415,11 +430,24 @@ TEST(EstimatorSensitivity, AccessesBeyondTheirMemorysPortsTakeTurnsAndRaiseTheIi
       }
     }
     // The turns cost cycles: 1,024 / WRITES fills, n reads (unknown trips).
-    const double fill_trips = 1024.0 / (c.defines.count("WRITES") ? 2 : 1);
+    const double fill_trips =
+        1024.0 / (c.defines.count("WRITES") ? std::stoi(c.defines.at("WRITES")) : 1);
     ASSERT_TRUE(k.loops[0].cycles_per_invocation.has_value());
     EXPECT_DOUBLE_EQ(*k.loops[0].cycles_per_invocation,
                      fill_trips * c.fill_ii + k.loops[0].latency_cycles);
   }
+}
+
+// Banks the compiler infers from a group of 4 adjacent words: a group of 2 adjacent words falls
+// in 2 different banks whatever its start, so one read port per bank serves it.
+TEST(EstimatorSensitivity, AdjacentWordsInInferredBanksNeedNoTurns) {
+  const KernelEstimate k = only_kernel(estimate("inferred_banks.cl"));
+  ASSERT_EQ(k.memories.size(), 1u);
+  EXPECT_EQ(k.memories[0].banks, 4);
+  EXPECT_EQ(k.memories[0].reads_per_bank, 1);
+  EXPECT_EQ(k.memories[0].replicates, 1);
+  ASSERT_EQ(k.loops.size(), 2u);
+  EXPECT_EQ(k.loops[1].ii, 1) << k.loops[1].ii_reason;
 }
 
 TEST(EstimatorSensitivity, AnNdrangeKernelsWorkItemsTakeTurnsAtASharedPort) {
