@@ -16,8 +16,9 @@
 // and doublepump force the pumping; numreadports / numwriteports the ports; max_replicates caps
 // the replicates; register keeps the array in registers (a mux per read, no M20K). Accesses the
 // banking cannot prove to touch different banks need an arbiter: the memory is stallable. A
-// level with more accesses than the ports the attributes leave takes turns at the ports: its II
-// is at least the turns (PortLimits, which the schedule applies).
+// level with more accesses than the ports (the attributes limit them, or more than three writes
+// meet in a bank) takes turns at the ports: its II is at least the turns (PortLimits, which the
+// schedule applies).
 //
 // Private copies. A replicate holds a private copy of a __local memory for each work-group in
 // flight (Best Practices Guide 683521, 3.3). Barriers cut an NDRange kernel's pipeline into
@@ -194,6 +195,12 @@ Levels group_accesses(const std::vector<const llvm::Instruction*>& sites,
   return levels;
 }
 
+// The word an offset of `offset` elements falls in, `per_word` elements a word (offsets may be
+// negative: rounded down).
+int64_t floor_divide(int64_t offset, int64_t per_word) {
+  return offset >= 0 ? offset / per_word : -((-offset + per_word - 1) / per_word);
+}
+
 // The banking: as many banks as the widest group has accesses, the bank the word index over the
 // stride of that group's offsets (1 when the banking is forced: the lowest bits).
 struct Banking {
@@ -222,7 +229,7 @@ int group_ports(const Group& g, const Banking& b) {
   const auto banks = int64_t(b.banks);
   std::map<int64_t, int> per_bank;
   for (const int64_t offset : g.offsets) {
-    const int64_t word = offset >= 0 ? offset / b.stride : -((-offset + b.stride - 1) / b.stride);
+    const int64_t word = floor_divide(offset, b.stride);
     per_bank[((word % banks) + banks) % banks] += 1;
   }
   int busiest = 0;
@@ -303,8 +310,7 @@ void apply_bankwidth(const Attributes& attributes, Levels& levels, MemoryEstimat
       for (auto& [key, g] : groups) {
         const int64_t per_word = *width * 8 / std::max(1, m.width_bits);
         std::set<int64_t> words;
-        for (const int64_t offset : g.offsets)
-          words.insert(offset >= 0 ? offset / per_word : -((-offset + per_word - 1) / per_word));
+        for (const int64_t offset : g.offsets) words.insert(floor_divide(offset, per_word));
         g.offsets = std::move(words);
       }
   const uint64_t bytes = m.words * uint64_t(m.width_bits) / 8;
