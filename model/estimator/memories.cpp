@@ -264,11 +264,16 @@ PortDemand set_ports(const Levels& levels, const Banking& banking, MemoryEstimat
   return demand;
 }
 
+// A double-pumped replicate's four ports: each write takes one (a write goes to every
+// replicate), at most three, and the reads the rest, at most three and at least one.
+int double_pumped_write_ports(int writes) { return std::clamp(writes, 1, 3); }
+int double_pumped_read_ports(int writes) { return 4 - double_pumped_write_ports(writes); }
+
 // A replicate has one read and one write port; double pumped, four ports, at most three reads.
 // Double pumping when more than one write needs it or it saves replicates.
 void set_replicates(MemoryEstimate& m) {
   m.single_pumped_replicates = m.reads_per_bank;
-  const int double_read_ports = std::max(1, std::min(3, 4 - m.writes_per_bank));
+  const int double_read_ports = double_pumped_read_ports(m.writes_per_bank);
   m.double_pumped_replicates = (m.reads_per_bank + double_read_ports - 1) / double_read_ports;
   const bool single_possible = m.writes_per_bank <= 1;
   m.double_pumped = !single_possible || m.double_pumped_replicates < m.single_pumped_replicates;
@@ -350,12 +355,12 @@ void apply_attributes(const Attributes& attributes, MemoryEstimate& m) {
 }
 
 // The ports per bank the memory has: a single-pumped replicate one read and one write port, a
-// double-pumped one four, of which each write takes one (a write goes to every replicate) and
-// the reads at most three; never more than the ports the attributes or the busiest level ask.
+// double-pumped one what double_pumped_*_ports give; never more than the ports the attributes
+// or the busiest level ask.
 LevelPorts ports_provided(const MemoryEstimate& m) {
   if (!m.double_pumped) return {std::min(m.reads_per_bank, m.replicates), 1};
-  const int writes = std::clamp(m.writes_per_bank, 1, 3);
-  return {std::min(m.reads_per_bank, m.replicates * std::min(3, 4 - writes)), writes};
+  return {std::min(m.reads_per_bank, m.replicates * double_pumped_read_ports(m.writes_per_bank)),
+          double_pumped_write_ports(m.writes_per_bank)};
 }
 
 // Accesses of a level beyond the ports take turns: "fewer ports than memory access instructions
