@@ -193,6 +193,11 @@ Device Device::load(const std::filesystem::path& path) {
                              "keeps; 2 on Stratix V and Arria 10)");
   d.registers_per_logic_alm = value_of(j, "registers_per_logic_alm");
   d.kernel_clock_limit_mhz = value_of(j, "kernel_clock_limit_mhz");
+  d.scheduler_target_fmax_mhz = value_of(j, "scheduler_target_fmax_mhz");
+  if (d.scheduler_target_fmax_mhz <= 0)
+    throw std::runtime_error(path.string() +
+                             ": no positive scheduler_target_fmax_mhz (the clock aoc pipelines "
+                             "for by default, in MHz)");
   if (j.contains("fmax_derating")) {
     const auto& derating = j.at("fmax_derating");
     d.fmax_derating.logic_utilisation_knee = derating.value("logic_utilisation_knee", 1.0);

@@ -65,6 +65,9 @@ struct Device {
   // Registers an ALM with logic keeps; the rest pack registers / alms to an ALM of their own.
   double registers_per_logic_alm = 0;
   double kernel_clock_limit_mhz = 0;
+  // The clock aoc pipelines for when a kernel asks none: a loop-carried chain of single-cycle
+  // operations takes as many cycles as its delay needs at this clock.
+  double scheduler_target_fmax_mhz = 0;
   // The design's clock below its slowest stage: a loss per utilisation above the knee, and per
   // doubling of the global-memory LSUs beyond a count.
   struct FmaxDerating {

@@ -29,6 +29,10 @@ struct LoopEstimate {
   std::vector<size_t> subloops;   // indices into KernelEstimate::loops
   // Cycles of one invocation (trip * II + latency, with unconditional subloops), when known.
   std::optional<double> cycles_per_invocation;
+  // A loop-carried register dependence of single-cycle operations longer than the II: aoc
+  // chains it into the II's cycles rather than raise the II, so it bounds the clock.
+  std::optional<double> recurrence_fmax_mhz;
+  std::string recurrence_fmax_reason;  // the chain: its operations, delay and where
 };
 
 struct MemoryEstimate {

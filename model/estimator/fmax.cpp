@@ -23,28 +23,29 @@ namespace {
 
 constexpr const char* clock_limit_reason = "the board's kernel clock limit";
 
+size_t fanout_of(const llvm::Instruction& inst) {
+  return std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
+}
+
 struct Stage {
   double ns = 0;
   std::string what;  // the operation, where, its width and fanout
 };
 
-// An operation's delay plus the routing its fanout needs, within one stage; the first slowest.
+// The slowest stage: an operation's delay, its fanout's routing and the register setup; the first
+// of the slowest.
 Stage slowest_stage(const llvm::Function& f, const Analysis& a) {
   Stage worst;
   for (const llvm::BasicBlock& block : f) {
     for (const llvm::Instruction& inst : block) {
       const std::string cls = op_class(inst);
-      const OperationCost* cost = cls.empty() ? nullptr : a.costs.find(cls);
-      if (!cost) continue;  // nothing, or unmodelled
-      const size_t fanout = std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
-      const double stage_ns = cost->delay_ns +
-                              a.costs.routing_ns_per_fanout_doubling * std::log2(double(fanout)) +
-                              a.costs.register_setup_ns;
+      if (cls.empty() || !a.costs.find(cls)) continue;  // nothing, or unmodelled
+      const double stage_ns = operation_delay_ns(inst, a) + a.costs.register_setup_ns;
       if (stage_ns > worst.ns) {
         worst.ns = stage_ns;
         worst.what =
             fmt::format("{} at {} ({} bits, fanout {})", cls, location_of(inst.getDebugLoc()),
-                        operation_bits(inst, a.layout), fanout);
+                        operation_bits(inst, a.layout), fanout_of(inst));
       }
     }
   }
@@ -52,6 +53,14 @@ Stage slowest_stage(const llvm::Function& f, const Analysis& a) {
 }
 
 }  // namespace
+
+double operation_delay_ns(const llvm::Instruction& inst, const Analysis& a) {
+  const std::string cls = op_class(inst);
+  const OperationCost* cost = cls.empty() ? nullptr : a.costs.find(cls);
+  if (!cost) return 0;
+  return cost->delay_ns +
+         a.costs.routing_ns_per_fanout_doubling * std::log2(double(fanout_of(inst)));
+}
 
 void estimate_kernel_fmax(const llvm::Function& f, const Analysis& a, KernelEstimate& k) {
   const Stage worst = slowest_stage(f, a);
@@ -64,6 +73,11 @@ void estimate_kernel_fmax(const llvm::Function& f, const Analysis& a, KernelEsti
     k.fmax_mhz = limit;
     k.fmax_reason = clock_limit_reason;
   }
+  for (const LoopEstimate& loop : k.loops)
+    if (loop.recurrence_fmax_mhz && *loop.recurrence_fmax_mhz < k.fmax_mhz) {
+      k.fmax_mhz = *loop.recurrence_fmax_mhz;
+      k.fmax_reason = loop.recurrence_fmax_reason;
+    }
 }
 
 void estimate_design_fmax(const Device& device, DesignEstimate& d) {

@@ -40,6 +40,8 @@ KernelShape kernel_shape(const llvm::Function& kernel, const CostModel& costs) {
   } else if (shape.ndrange) {
     shape.work_group_size = uint64_t(costs.default_work_group_size);
   }
+  if (auto mhz = integer_operand(kernel.getMetadata(kernel_target_fmax_metadata), 0))
+    shape.scheduler_target_fmax_mhz = double(*mhz);
   const llvm::MDNode* sizes = kernel.getMetadata(kernel_local_mem_size_metadata);
   for (unsigned i = 0; i < kernel.arg_size(); ++i) {
     const uint64_t given = integer_operand(sizes, i).value_or(0);

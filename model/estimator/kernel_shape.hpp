@@ -22,6 +22,7 @@ struct KernelShape {
   int simd_work_items = 1;  // the datapath's copies: 1 for a single-work-item kernel
   uint64_t work_group_size = 1;
   bool work_group_size_given = false;
+  double scheduler_target_fmax_mhz = 0;  // scheduler_target_fmax_mhz(N); 0: the device's default
   std::vector<uint64_t> local_mem_size_bytes;  // per argument
   uint64_t local_bytes_of(const llvm::Argument& arg) const;
 };

@@ -12,10 +12,12 @@
 #include <llvm/IR/Instructions.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <set>
 #include <string>
 
+#include "estimator/fmax.hpp"
 #include "estimator/ir_facts.hpp"
 #include "estimator/ir_queries.hpp"
 #include "estimator/memories.hpp"
@@ -69,22 +71,31 @@ LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks,
 
 // ---- the II and its reason -------------------------------------------------------------------
 
+// A path from a loop header's phi around to the value it receives from the latch: the
+// loop-carried register dependence the II must cover.
+struct Recurrence {
+  int cycles = 0;         // its longest latency
+  double chain_ns = 0;    // its longest delay, operation after operation, fanout routing included
+  bool chainable = true;  // only single-cycle operations: aoc can chain them within one cycle
+  const llvm::Instruction* next = nullptr;  // the value the latch hands back
+};
+
 struct IiLimit {
   int ii = 1;
   std::string reason = "no loop-carried dependence longer than a cycle";
+  std::optional<Recurrence> chained;  // the slowest recurrence chained into the II's cycles
+  int chained_bits = 0;
 };
 
-// The longest latency of a path from `phi` around to the value it receives from the latch: the
-// loop-carried register dependence the II must cover.
 // Only what depends on the phi is walked (in schedule order), so a kernel of thousands of
 // loop-carried values (an unrolled shift register) stays linear.
-int recurrence_latency(const llvm::PHINode& phi, const llvm::Loop& loop, const LevelSchedule& s,
-                       const std::map<const llvm::Instruction*, size_t>& position,
-                       const Analysis& a) {
+Recurrence recurrence_of(const llvm::PHINode& phi, const llvm::Loop& loop, const LevelSchedule& s,
+                         const std::map<const llvm::Instruction*, size_t>& position,
+                         const Analysis& a) {
   llvm::BasicBlock* latch = loop.getLoopLatch();
-  if (!latch) return 0;
+  if (!latch) return {};
   auto* next = llvm::dyn_cast<llvm::Instruction>(phi.getIncomingValueForBlock(latch));
-  if (!next || !s.start.count(next)) return 0;
+  if (!next || !s.start.count(next)) return {};
   std::map<size_t, const llvm::Instruction*> reached;  // by position in the schedule
   std::vector<const llvm::Instruction*> pending{&phi};
   while (!pending.empty()) {
@@ -97,15 +108,47 @@ int recurrence_latency(const llvm::PHINode& phi, const llvm::Loop& loop, const L
       if (at != position.end() && reached.emplace(at->second, u).second) pending.push_back(u);
     }
   }
-  std::map<const llvm::Instruction*, int> distance{{&phi, 0}};
+  std::map<const llvm::Instruction*, Recurrence> path{{&phi, {}}};
   for (const auto& [at, inst] : reached) {
-    int best = -1;
-    for (const llvm::Use& use : inst->operands())
-      if (auto* def = llvm::dyn_cast<llvm::Instruction>(use.get()); def && distance.count(def))
-        best = std::max(best, distance[def]);
-    if (best >= 0) distance[inst] = best + latency_of(*inst, a);
+    std::optional<Recurrence> best;
+    for (const llvm::Use& use : inst->operands()) {
+      auto* def = llvm::dyn_cast<llvm::Instruction>(use.get());
+      const auto it = def ? path.find(def) : path.end();
+      if (it == path.end()) continue;
+      if (!best) best = it->second;
+      best->cycles = std::max(best->cycles, it->second.cycles);
+      best->chain_ns = std::max(best->chain_ns, it->second.chain_ns);
+      best->chainable = best->chainable && it->second.chainable;
+    }
+    if (!best) continue;
+    const int latency = latency_of(*inst, a);
+    best->cycles += latency;
+    best->chain_ns += operation_delay_ns(*inst, a);
+    best->chainable = best->chainable && latency <= 1;
+    path[inst] = *best;
   }
-  return distance.count(next) ? distance[next] : 0;
+  const auto it = path.find(next);
+  if (it == path.end()) return {};
+  Recurrence r = it->second;
+  r.next = next;
+  return r;
+}
+
+// A recurrence of single-cycle operations is chained, not registered op by op: into one cycle
+// when its delay fits the scheduler's target clock, else into as few as fit it. aoc, given no
+// fmax target of the kernel's, trades fmax for II ("use heuristic to achieve best fMAX/II
+// trade-off", Intel HLS Compiler Pro Best Practices Guide 683152, 6.1; a loop-carried dependence
+// is the fMAX bottleneck it then reports), and the chain bounds the clock (estimate_loop). One
+// through multi-cycle operations (a multiply, a floating-point core, a memory) keeps its cycles.
+double scheduler_target_mhz(const Analysis& a) {
+  return a.kernel.scheduler_target_fmax_mhz > 0 ? a.kernel.scheduler_target_fmax_mhz
+                                                : a.device.scheduler_target_fmax_mhz;
+}
+
+int chained_cycles(const Recurrence& rec, const Analysis& a) {
+  const double budget_ns = 1000.0 / scheduler_target_mhz(a) - a.costs.register_setup_ns;
+  if (budget_ns <= 0) return rec.cycles;
+  return std::clamp(int(std::ceil(rec.chain_ns / budget_ns - 1e-9)), 1, std::max(1, rec.cycles));
 }
 
 void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const Analysis& a,
@@ -113,13 +156,26 @@ void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const An
   std::map<const llvm::Instruction*, size_t> position;
   for (const llvm::Instruction* inst : s.order) position.emplace(inst, position.size());
   for (const llvm::PHINode& phi : loop.getHeader()->phis()) {
-    const int rec = recurrence_latency(phi, loop, s, position, a);
-    if (rec > limit.ii) {
-      limit.ii = rec;
-      limit.reason =
-          fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
-                      bits_of(phi.getType(), a.layout), rec);
+    const Recurrence rec = recurrence_of(phi, loop, s, position, a);
+    if (rec.cycles <= 1) continue;
+    const int cycles = rec.chainable ? chained_cycles(rec, a) : rec.cycles;
+    if (rec.chainable && (!limit.chained || rec.chain_ns > limit.chained->chain_ns)) {
+      limit.chained = rec;
+      limit.chained_bits = bits_of(phi.getType(), a.layout);
     }
+    if (cycles <= limit.ii) continue;
+    limit.ii = cycles;
+    limit.reason =
+        rec.chainable
+            ? fmt::format(
+                  "loop-carried dependence through a register ({}-bit value, {} cycles of "
+                  "single-cycle operations, {:.2f} ns, chained into {} at {} {:.0f} MHz)",
+                  bits_of(phi.getType(), a.layout), rec.cycles, rec.chain_ns, cycles,
+                  a.kernel.scheduler_target_fmax_mhz > 0 ? "the kernel's scheduler_target_fmax_mhz,"
+                                                         : "the scheduler's default target,",
+                  scheduler_target_mhz(a))
+            : fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
+                          bits_of(phi.getType(), a.layout), rec.cycles);
   }
 }
 
@@ -266,6 +322,20 @@ IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
 
 // ---- loops and the kernel --------------------------------------------------------------------
 
+// A recurrence chained into the II's cycles: each of them holds its share of the chain's delay
+// and a register setup, so the clock falls to what that period allows.
+void add_chained_recurrence(const Recurrence& rec, int bits, const Analysis& a, LoopEstimate& e) {
+  const double period_ns = rec.chain_ns / e.ii + a.costs.register_setup_ns;
+  e.recurrence_fmax_mhz = 1000.0 / period_ns;
+  const std::string chain = fmt::format(
+      "loop-carried dependence through a register ({}-bit value at {}, {} cycles of single-cycle "
+      "operations, {:.2f} ns) chained into {} cycle{}",
+      bits, line_of(*rec.next), rec.cycles, rec.chain_ns, e.ii, e.ii == 1 ? "" : "s");
+  e.recurrence_fmax_reason =
+      fmt::format("{} at {}: {:.2f} ns a cycle", chain, e.location, period_ns);
+  if (e.ii == 1 && e.ii_reason == IiLimit{}.reason) e.ii_reason = chain + " (it bounds the clock)";
+}
+
 LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm::Function& f,
                            const llvm::DominatorTree& dominators, llvm::ScalarEvolution& se,
                            const Analysis& a, const PortLimits& ports) {
@@ -280,6 +350,8 @@ LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm:
   IiLimit limit = initiation_interval(loop, s, se, f, a, ports);
   e.ii = limit.ii;
   e.ii_reason = std::move(limit.reason);
+  if (limit.chained && limit.chained->cycles > e.ii)
+    add_chained_recurrence(*limit.chained, limit.chained_bits, a, e);
   if (const auto n = loop_property(loop, "threefold.speculated_iterations"); n && *n > 0)
     e.speculated_iterations = int(*n);
   e.coalesced = loop_property(loop, "threefold.loop_coalesce").has_value();

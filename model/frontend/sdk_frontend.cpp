@@ -447,6 +447,11 @@ class ProgramCollector : public clang::ASTConsumer,
         if (k.simd_work_items != 1 && k.simd_work_items != 2 && k.simd_work_items != 4 &&
             k.simd_work_items != 8 && k.simd_work_items != 16)
           fail(a.args[0]->getExprLoc(), "num_simd_work_items must be 1, 2, 4, 8 or 16");
+      } else if (a.name == "scheduler_target_fmax_mhz") {
+        const int64_t mhz = integer_arg(a, 0, f.getLocation());
+        if (mhz < 1 || mhz > 10000)
+          fail(a.args[0]->getExprLoc(), "scheduler_target_fmax_mhz must be 1 to 10000 (MHz)");
+        k.scheduler_target_fmax_mhz = int(mhz);
       }
     }
     if (const auto* reqd = f.getAttr<clang::ReqdWorkGroupSizeAttr>())

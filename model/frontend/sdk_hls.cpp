@@ -103,6 +103,11 @@ void attach_kernel_attributes(llvm::Module& module, const SdkProgram& program) {
     f->setMetadata(
         kernel_simd_metadata,
         llvm::MDNode::get(context, {integer_metadata(context, 32, uint64_t(k.simd_work_items))}));
+    if (k.scheduler_target_fmax_mhz)
+      f->setMetadata(
+          kernel_target_fmax_metadata,
+          llvm::MDNode::get(
+              context, {integer_metadata(context, 32, uint64_t(*k.scheduler_target_fmax_mhz))}));
     std::optional<uint64_t> work_items = k.max_work_group_size;
     if (k.reqd_work_group_size) {
       work_items = 1;

@@ -23,6 +23,8 @@ inline constexpr const char* loop_ivdep_metadata = "threefold.ivdep";
 inline constexpr const char* kernel_ndrange_metadata = "threefold.ndrange";
 inline constexpr const char* kernel_simd_metadata = "threefold.simd_work_items";
 inline constexpr const char* kernel_work_group_size_metadata = "threefold.work_group_size";
+// scheduler_target_fmax_mhz(N): one i32 operand, N.
+inline constexpr const char* kernel_target_fmax_metadata = "threefold.scheduler_target_fmax_mhz";
 inline constexpr const char* kernel_local_mem_size_metadata = "threefold.local_mem_size";
 inline constexpr const char* memory_attributes_metadata = "threefold.memory_attributes";
 void attach_kernel_attributes(llvm::Module& module, const SdkProgram& program);

@@ -39,7 +39,8 @@ struct KernelInfo {
   int compute_units[3] = {1, 1, 1};  // num_compute_units(X[, Y[, Z]])
   std::optional<std::vector<uint64_t>> reqd_work_group_size;
   std::optional<uint64_t> max_work_group_size;
-  int simd_work_items = 1;  // num_simd_work_items
+  int simd_work_items = 1;                       // num_simd_work_items
+  std::optional<int> scheduler_target_fmax_mhz;  // the clock aoc pipelines this kernel for
   std::vector<KernelParam> params;
   // Calls get_global_id() or another work-item function, or barrier() (from the IR).
   bool uses_work_item_functions = true;

@@ -104,7 +104,8 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
   const auto module = timed("producer_consumer.cl");
   const TimingTable table = read_timing_table(*module);
   ASSERT_EQ(table.kernel("producer").loops.at(0).ii, 1);
-  ASSERT_EQ(table.kernel("consumer").loops.at(0).ii, 2);
+  const int ii_c = table.kernel("consumer").loops.at(0).ii;
+  ASSERT_GT(ii_c, 1);  // the multiply's cycles
   const uint64_t sp = uint64_t(table.kernel("producer").straight_line_latency_cycles);
   const uint64_t sc = uint64_t(table.kernel("consumer").straight_line_latency_cycles);
 
@@ -117,13 +118,14 @@ TEST(ProducerConsumer, SlowConsumerStallsTheProducerAsTheArithmeticPredicts) {
     const uint64_t w_free = i == 0 ? sp : w[size_t(i) - 1] + 1;
     w[size_t(i)] = i >= depth ? std::max(w_free, r[size_t(i - depth)]) : w_free;
     producer_stall += w[size_t(i)] - w_free;
-    const uint64_t r_free = i == 0 ? sc : r[size_t(i) - 1] + 2;
+    const uint64_t r_free = i == 0 ? sc : r[size_t(i) - 1] + uint64_t(ii_c);
     r[size_t(i)] = std::max(r_free, w[size_t(i)] + 1);
     consumer_stall += r[size_t(i)] - r_free;
   }
-  // Closed form of the steady state: after the FIFO fills, the producer waits one cycle per item.
-  EXPECT_GE(producer_stall, uint64_t(n - depth - 2));
-  EXPECT_LE(producer_stall, uint64_t(n - depth + 2));
+  // Closed form of the steady state: after the FIFO fills, the producer waits II_c - 1 cycles
+  // per item.
+  EXPECT_GE(producer_stall, uint64_t(ii_c - 1) * uint64_t(n - depth - 2));
+  EXPECT_LE(producer_stall, uint64_t(ii_c - 1) * uint64_t(n - depth + 2));
 
   CycleSim sim(options());
   sim.attach(module);

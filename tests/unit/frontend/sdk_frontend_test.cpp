@@ -178,6 +178,21 @@ TEST(SdkFrontend, RefusesANegativeLoopPragmaValueAtItsColumn) {
       << text;
 }
 
+// scheduler_target_fmax_mhz(N) sets the clock the estimator's schedule chains recurrences for;
+// a value that is no clock is refused, not read as the default.
+TEST(SdkFrontend, RefusesASchedulerTargetThatIsNoClock) {
+  for (const char* value : {"0", "-240", "20000"}) {
+    SCOPED_TRACE(value);
+    const std::string text = refusal_of("target_fmax.cl", {{"TARGET_MHZ", value}});
+    EXPECT_EQ(text.rfind(sdk_kernel("target_fmax.cl").string() +
+                             ":7:42: error: scheduler_target_fmax_mhz must be 1 to 10000 (MHz)",
+                         0),
+              0u)
+        << text;
+  }
+  EXPECT_NO_THROW(compile("target_fmax.cl", {{"TARGET_MHZ", "300"}}));
+}
+
 // Not the first number of an expression (`3-4`, `(1-2)`, `2 -1`): refused where the macro that
 // holds it is used.
 TEST(SdkFrontend, RefusesALoopPragmaValueThatIsNotOneLiteral) {

@@ -373,6 +373,60 @@ TEST(EstimatorSensitivity, LocalMemoryHasACopyPerWorkGroupBetweenBarriers) {
   EXPECT_EQ(single.memories[0].private_copies, 1);
 }
 
+// recurrence_chain.cl: STEPS adds and exclusive-ors on one loop-carried value an iteration. A
+// chain of single-cycle operations is chained into as few cycles as fit the scheduler's target
+// clock (one while it fits) and bounds the clock there; one through a multiply keeps its cycles.
+TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheClockForTheIi) {
+  const Device device = Device::load(model_data_dir() / "device_5SGXEA7N2F45C2.json");
+  const double setup_ns = stratixv().register_setup_ns;
+  const double budget_ns = 1000.0 / device.scheduler_target_fmax_mhz - setup_ns;
+  const KernelEstimate one = only_kernel(estimate("recurrence_chain.cl", {{"STEPS", "1"}}));
+  ASSERT_EQ(one.loops.size(), 1u);
+  EXPECT_EQ(one.loops[0].ii, 1);  // one add: a cycle, nothing to chain
+  EXPECT_FALSE(one.loops[0].recurrence_fmax_mhz.has_value());
+  std::map<int, double> chain_ns;
+  std::map<int, int> ii;
+  for (const int steps : {2, 4, 8}) {
+    SCOPED_TRACE(steps);
+    const KernelEstimate k =
+        only_kernel(estimate("recurrence_chain.cl", {{"STEPS", std::to_string(steps)}}));
+    ASSERT_EQ(k.loops.size(), 1u);
+    const LoopEstimate& loop = k.loops[0];
+    ASSERT_TRUE(loop.recurrence_fmax_mhz.has_value()) << loop.ii_reason;
+    ii[steps] = loop.ii;
+    chain_ns[steps] = (1000.0 / *loop.recurrence_fmax_mhz - setup_ns) * loop.ii;
+    // The fewest cycles whose share of the chain fits the target's period: never below it.
+    EXPECT_EQ(loop.ii, int(std::ceil(chain_ns[steps] / budget_ns - 1e-9)));
+    EXPECT_LT(loop.ii, steps);  // fewer than its operations' cycles one by one
+    EXPECT_GE(*loop.recurrence_fmax_mhz, device.scheduler_target_fmax_mhz - 1e-9);
+    EXPECT_DOUBLE_EQ(k.fmax_mhz, *loop.recurrence_fmax_mhz) << k.fmax_reason;
+  }
+  EXPECT_EQ(ii[2], 1);
+  EXPECT_LT(ii[2], ii[4]);
+  EXPECT_LT(ii[4], ii[8]);
+  // Each step adds the same delay.
+  EXPECT_NEAR(chain_ns[8] - chain_ns[4], 2 * (chain_ns[4] - chain_ns[2]), 1e-9);
+  // A multiply in the chain: its cycles and the adds' are the II, and the clock is not bounded.
+  const KernelEstimate multiply =
+      only_kernel(estimate("recurrence_chain.cl", {{"STEPS", "2"}, {"MULTIPLY", "1"}}));
+  ASSERT_EQ(multiply.loops.size(), 1u);
+  EXPECT_EQ(multiply.loops[0].ii,
+            2 * stratixv().op("add").latency_cycles + stratixv().op("multiply").latency_cycles);
+  EXPECT_FALSE(multiply.loops[0].recurrence_fmax_mhz.has_value());
+  // The kernel's own target: a slower clock fits the whole chain in one cycle, a faster one
+  // spreads it over more.
+  const auto at = [](const char* mhz) {
+    return only_kernel(estimate("recurrence_chain.cl", {{"STEPS", "4"}, {"TARGET_MHZ", mhz}}))
+        .loops.at(0);
+  };
+  const LoopEstimate slow = at("120"), fast = at("400");
+  EXPECT_EQ(slow.ii, 1);
+  ASSERT_TRUE(slow.recurrence_fmax_mhz.has_value());
+  EXPECT_NEAR(*slow.recurrence_fmax_mhz, 1000.0 / (chain_ns[4] + setup_ns), 1e-9);
+  EXPECT_EQ(fast.ii, int(std::ceil(chain_ns[4] / (1000.0 / 400 - setup_ns) - 1e-9)));
+  EXPECT_GT(fast.ii, ii[4]);
+}
+
 // Programming Guide 683342, 5.2.4: max_concurrency N lets at most N iterations be in flight.
 TEST(EstimatorSensitivity, MaxConcurrencyStretchesTheIiToTheLatencyOverN) {
   const KernelEstimate free = only_kernel(estimate("concurrency.cl", {{"CONCURRENCY", "0"}}));

@@ -1,5 +1,6 @@
-/* A producer at II 1 feeding a consumer at II 2 (a two-cycle recurrence: add, then a variable
- * shift) through a FIFO of depth LINK_DEPTH. */
+/* A producer at II 1 feeding a slower consumer through a FIFO of depth LINK_DEPTH: the
+ * consumer's loop carries its value through a multiply, which a DSP block pipelines over several
+ * cycles (a chain of single-cycle operations would be chained into one cycle instead). */
 #include "hls/hls.h"
 #ifndef LINK_DEPTH
 #define LINK_DEPTH 4
@@ -14,7 +15,7 @@ __kernel void consumer(__global int* restrict out, int n) {
   int acc = 1;
   for (int i = 0; i < n; i++) {
     const int4 v = READ_CHANNEL(link);
-    acc = (acc + v.x) << (v.x & 1);
+    acc = acc * (v.x | 1);
   }
   out[0] = acc;
 }

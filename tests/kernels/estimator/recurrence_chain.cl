@@ -1,0 +1,27 @@
+// A single-work-item loop carrying one value: -D STEPS=N adds and exclusive-ors on it an
+// iteration (an add takes a cycle, a logic operation none), and -D MULTIPLY=1 a multiply after
+// them (a DSP block, several cycles). -D TARGET_MHZ=F asks aoc to pipeline it for F MHz.
+#ifndef STEPS
+#define STEPS 2
+#endif
+#ifndef MULTIPLY
+#define MULTIPLY 0
+#endif
+
+#ifdef TARGET_MHZ
+__attribute__((scheduler_target_fmax_mhz(TARGET_MHZ)))
+#endif
+__attribute__((max_global_work_dim(0)))
+__kernel void recurrence_chain(__global const int* restrict in, __global int* restrict out,
+                               int n) {
+  int state = 1;
+  for (int i = 0; i < n; i++) {
+    const int x = in[i];
+#pragma unroll
+    for (int s = 0; s < STEPS; s++) state = (state + x) ^ (s + 1);
+#if MULTIPLY
+    state = state * x;
+#endif
+  }
+  out[0] = state;
+}
