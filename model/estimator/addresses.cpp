@@ -5,6 +5,10 @@
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Instructions.h>
 
+#include <set>
+#include <vector>
+
+#include "estimator/call_classes.hpp"
 #include "estimator/ir_facts.hpp"
 
 namespace threefold::model::detail {
@@ -57,7 +61,70 @@ void accumulate_linear(const llvm::Value* v, int64_t scale, LinearAddress& out, 
   if ((out.terms[v] += scale) == 0) out.terms.erase(v);
 }
 
+// The value an integer cast or an extension within a register (instcombine's `ashr (shl x, k),
+// k` for sext (trunc x), and `and x, mask`) leaves unchanged in its low bits.
+const llvm::Value* through_extensions(const llvm::Value* v) {
+  for (int depth = 0; depth < 8; ++depth) {
+    if (auto* cast = llvm::dyn_cast<llvm::CastInst>(v); cast && cast->getType()->isIntegerTy()) {
+      v = cast->getOperand(0);
+      continue;
+    }
+    auto* bin = llvm::dyn_cast<llvm::BinaryOperator>(v);
+    auto* amount = bin ? llvm::dyn_cast<llvm::ConstantInt>(bin->getOperand(1)) : nullptr;
+    if (!amount) break;
+    auto* shl = llvm::dyn_cast<llvm::BinaryOperator>(bin->getOperand(0));
+    const bool shifted_back = (bin->getOpcode() == llvm::Instruction::AShr ||
+                               bin->getOpcode() == llvm::Instruction::LShr) &&
+                              shl && shl->getOpcode() == llvm::Instruction::Shl &&
+                              shl->getOperand(1) == amount;
+    if (shifted_back) {
+      v = shl->getOperand(0);
+    } else if (bin->getOpcode() == llvm::Instruction::And && amount->getValue().isMask()) {
+      v = bin->getOperand(0);
+    } else {
+      break;
+    }
+  }
+  return v;
+}
+
+// get_global_id(0) or get_local_id(0) (or of a dimension not known), through extensions.
+bool is_lane_id(const llvm::Value* v) {
+  v = through_extensions(v);
+  auto* call = llvm::dyn_cast<llvm::CallInst>(v);
+  if (!call || call->arg_size() != 1) return false;
+  const std::string name = callee_name(*call);
+  if (name != "get_global_id" && name != "get_local_id") return false;
+  auto* dimension = llvm::dyn_cast<llvm::ConstantInt>(call->getArgOperand(0));
+  return !dimension || dimension->isZero();
+}
+
 }  // namespace
+
+bool depends_on_lane(const llvm::Value& value) {
+  std::vector<const llvm::Value*> pending{&value};
+  std::set<const llvm::Value*> seen;
+  while (!pending.empty()) {
+    const llvm::Value* v = pending.back();
+    pending.pop_back();
+    if (!seen.insert(v).second || seen.size() > 4096) continue;
+    if (is_lane_id(v)) return true;
+    if (const auto* inst = llvm::dyn_cast<llvm::Instruction>(v))
+      for (const llvm::Use& use : inst->operands()) pending.push_back(use.get());
+  }
+  return false;
+}
+
+std::optional<int64_t> lane_stride(const LinearAddress& address) {
+  int64_t stride = 0;
+  for (const auto& [value, coefficient] : address.terms) {
+    if (is_lane_id(value))
+      stride += coefficient;
+    else if (depends_on_lane(*value))
+      return std::nullopt;
+  }
+  return stride;
+}
 
 LinearAddress address_of(const llvm::Instruction& access) {
   LinearAddress a;

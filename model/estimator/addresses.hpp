@@ -5,6 +5,7 @@
 // these forms. Internal to the estimator.
 #include <cstdint>
 #include <map>
+#include <optional>
 
 namespace llvm {
 class Instruction;
@@ -21,5 +22,15 @@ struct LinearAddress {
 // The last GEP index of a load's or store's pointer as a linear form (the pointer itself, with
 // coefficient 1, when it is no GEP).
 LinearAddress address_of(const llvm::Instruction& access);
+
+// Whether `value` is computed (through operands, within the function) from a work-item id that
+// differs between SIMD lanes: get_global_id or get_local_id of dimension 0 (the lanes are
+// consecutive work-items of dimension 0), or of a dimension not known.
+bool depends_on_lane(const llvm::Value& value);
+
+// How an address differs between adjacent SIMD lanes: by `stride` elements (0: every lane
+// touches the same element); nullopt when the lanes' addresses are not a linear walk (through a
+// loaded value, a product of ids, ...).
+std::optional<int64_t> lane_stride(const LinearAddress& address);
 
 }  // namespace threefold::model::detail

@@ -20,6 +20,13 @@
 // meet in a bank) takes turns at the ports: its II is at least the turns (PortLimits, which the
 // schedule applies).
 //
+// SIMD lanes. With num_simd_work_items(N) each access is N, one per lane (consecutive work-items
+// of dimension 0), and the SDK coalesces what the lanes touch side by side (Best Practices Guide
+// 683521, 7.3.1; the HLS Reference Manual 683349, 4.4.3.2: static coalescing needs consecutive
+// locations). Lanes walking the memory linearly are offsets of one group, banked as an unrolled
+// walk; lanes reading one element share a port; lanes whose addresses are not a linear walk (a
+// loaded index) each need a port, in banks not known: an inference, priced as scattered accesses.
+//
 // Private copies. A replicate holds a private copy of a __local memory for each work-group in
 // flight (Best Practices Guide 683521, 3.3). Barriers cut an NDRange kernel's pipeline into
 // sections that each hold a different work-group, so a kernel with B barriers gets B + 1 copies
@@ -114,10 +121,14 @@ bool is_local_argument(const llvm::Value& object) {
 // Each memory's accesses, memories in the order of their first access (a stable order for reports).
 using Sites = std::vector<std::pair<const llvm::Value*, std::vector<const llvm::Instruction*>>>;
 
-// Accesses of one loop level that differ by constant offsets, loads apart from stores.
+// Accesses of one loop level that differ by constant offsets, loads apart from stores. In a
+// SIMD kernel each access is one per lane: lanes that walk the memory linearly are offsets of
+// their own; lanes whose addresses are not a linear walk are `scattered_lanes` accesses per
+// offset, in banks not known.
 struct Group {
   bool load;
   std::set<int64_t> offsets;
+  int scattered_lanes = 1;
 };
 using GroupKey = std::pair<std::map<const llvm::Value*, int64_t>, bool>;
 using Levels = std::map<const llvm::Loop*, std::map<GroupKey, Group>>;
@@ -190,7 +201,14 @@ Levels group_accesses(const std::vector<const llvm::Instruction*>& sites,
     const bool load = llvm::isa<llvm::LoadInst>(inst);
     Group& g = levels[loops.getLoopFor(inst->getParent())][{a.canonical(address.terms), load}];
     g.load = load;
-    g.offsets.insert(address.constant);
+    const int lanes = a.kernel.simd_work_items;
+    const std::optional<int64_t> stride = lanes > 1 ? lane_stride(address) : 0;
+    if (!stride) {
+      g.offsets.insert(address.constant);
+      g.scattered_lanes = lanes;
+      continue;
+    }
+    for (int lane = 0; lane < lanes; ++lane) g.offsets.insert(address.constant + lane * *stride);
   }
   return levels;
 }
@@ -223,9 +241,10 @@ Banking infer_banking(const Levels& levels) {
 }
 
 // The ports per bank a group needs: its busiest bank's share of its accesses (which bank a group
-// starts in is not known, but its accesses' banks differ as their offsets do).
+// starts in is not known, but its accesses' banks differ as their offsets do), times its
+// scattered lanes (any of them may meet in one bank).
 int group_ports(const Group& g, const Banking& b) {
-  if (!b.forced && g.offsets.size() == b.banks) return 1;
+  if (!b.forced && g.offsets.size() == b.banks) return g.scattered_lanes;
   const auto banks = int64_t(b.banks);
   std::map<int64_t, int> per_bank;
   for (const int64_t offset : g.offsets) {
@@ -234,7 +253,7 @@ int group_ports(const Group& g, const Banking& b) {
   }
   int busiest = 0;
   for (const auto& [bank, count] : per_bank) busiest = std::max(busiest, count);
-  return busiest;
+  return busiest * g.scattered_lanes;
 }
 
 // The ports per bank one loop level's accesses need.
@@ -244,18 +263,21 @@ struct LevelPorts {
 using PortDemand = std::map<const llvm::Loop*, LevelPorts>;
 
 // Ports per bank of the busiest level, at least one read and one write. A level with more than
-// one group of one direction in a banked memory: which bank each touches is not known, so they
-// share the banks through an arbiter.
+// one group of one direction in a banked memory, or with scattered SIMD lanes: which bank each
+// touches is not known, so they share the banks through an arbiter.
 PortDemand set_ports(const Levels& levels, const Banking& banking, MemoryEstimate& m) {
   PortDemand demand;
   for (const auto& [level, groups] : levels) {
     LevelPorts& need = demand[level];
     int read_groups = 0, write_groups = 0;
+    bool scattered = false;
     for (const auto& [key, g] : groups) {
       (g.load ? need.reads : need.writes) += group_ports(g, banking);
       (g.load ? read_groups : write_groups) += 1;
+      scattered = scattered || g.scattered_lanes > 1;
     }
-    if (banking.banks > 1 && (read_groups > 1 || write_groups > 1)) m.arbitrated = true;
+    if (banking.banks > 1 && (read_groups > 1 || write_groups > 1 || scattered))
+      m.arbitrated = true;
     m.reads_per_bank = std::max(m.reads_per_bank, need.reads);
     m.writes_per_bank = std::max(m.writes_per_bank, need.writes);
   }

@@ -448,6 +448,50 @@ TEST(EstimatorSensitivity, MaxConcurrencyStretchesTheIiToTheLatencyOverN) {
   }
 }
 
+// local_simd.cl: each lane stages its word in a __local table, then reads one back. Lanes that
+// read consecutive words or one word share the banks' ports; lanes reading where a loaded index
+// says need a port each, in banks not known: replicates for the ports, and an arbiter.
+TEST(EstimatorSensitivity, SimdLanesThatScatterOverALocalMemoryNeedAPortEach) {
+  std::ifstream file(model_data_dir() / "device_5SGXEA7N2F45C2.json");
+  const auto device = nlohmann::json::parse(file);
+  // A double-pumped replicate's ports beside the one write each replicate takes.
+  const int read_ports =
+      device.at("m20k_ports_double_pumped").at("value").at("total").get<int>() - 1;
+  for (const int simd : {1, 2, 4, 8}) {
+    SCOPED_TRACE(simd);
+    const auto memory_at = [&](const char* read) {
+      const KernelEstimate k =
+          only_kernel(estimate("local_simd.cl", {{"SIMD", std::to_string(simd)}, {"READ", read}}));
+      EXPECT_EQ(k.simd_work_items, simd);
+      EXPECT_TRUE(k.work_items_per_cycle.has_value()) << k.work_items_reason;
+      if (k.work_items_per_cycle) {
+        EXPECT_DOUBLE_EQ(*k.work_items_per_cycle, simd);
+      }
+      EXPECT_EQ(k.memories.size(), 1u);
+      return k.memories.at(0);
+    };
+    for (const char* read : {"0", "1"}) {  // consecutive words, one word
+      SCOPED_TRACE(read);
+      const MemoryEstimate m = memory_at(read);
+      EXPECT_EQ(m.banks, simd);  // the lanes' consecutive writes
+      EXPECT_EQ(m.reads_per_bank, 1);
+      EXPECT_EQ(m.writes_per_bank, 1);
+      EXPECT_EQ(m.replicates, 1);
+      EXPECT_FALSE(m.arbitrated);
+    }
+    const MemoryEstimate scattered = memory_at("3");
+    EXPECT_EQ(scattered.banks, simd);
+    EXPECT_EQ(scattered.reads_per_bank, simd);
+    EXPECT_EQ(scattered.writes_per_bank, 1);
+    EXPECT_EQ(scattered.replicates, (simd + read_ports - 1) / read_ports);
+    EXPECT_EQ(scattered.arbitrated, simd > 1);
+    if (scattered.replicates > 1) {  // a replicate for each read_ports lanes
+      EXPECT_DOUBLE_EQ(scattered.resources.m20k_blocks,
+                       scattered.replicates * memory_at("0").resources.m20k_blocks);
+    }
+  }
+}
+
 // local_ports.cl: four reads and WRITES writes an iteration in one bank, ports set by attributes.
 TEST(EstimatorSensitivity, AccessesBeyondTheirMemorysPortsTakeTurnsAndRaiseTheIi) {
   struct Case {
