@@ -186,6 +186,16 @@ Device Device::load(const std::filesystem::path& path) {
   for (const auto& shape : j.at("m20k_shapes").at("value"))
     d.m20k_shapes.push_back({shape[0], shape[1]});
   d.register_fifo_max_bits = value_of(j, "register_fifo_max_bits");
+  const auto& single = j.at("m20k_ports_single_pumped").at("value");
+  const auto& pumped = j.at("m20k_ports_double_pumped").at("value");
+  d.m20k_ports = {single.at("read").get<int>(), single.at("write").get<int>(),
+                  pumped.at("total").get<int>(), pumped.at("max_read").get<int>()};
+  if (d.m20k_ports.single_reads < 1 || d.m20k_ports.single_writes < 1 ||
+      d.m20k_ports.double_max_reads < 1 ||
+      d.m20k_ports.double_total <= d.m20k_ports.double_max_reads)
+    throw std::runtime_error(path.string() +
+                             ": m20k_ports_single_pumped needs a read and a write port, "
+                             "m20k_ports_double_pumped a read and more ports than reads");
   // Required: without it every register would cost a quarter of an ALM of its own.
   if (!j.contains("registers_per_logic_alm"))
     throw std::runtime_error(path.string() +

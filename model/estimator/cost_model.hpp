@@ -62,6 +62,12 @@ struct Device {
   double alms = 0, registers = 0, m20k_blocks = 0, m20k_bits_per_block = 0, dsp_blocks = 0;
   std::vector<std::array<int, 2>> m20k_shapes;  // depth, width
   double register_fifo_max_bits = 0;
+  // The ports of one M20K replicate: single pumped (a simple dual-port block), and double pumped
+  // (the block at twice the kernel clock): ports in all, at most double_max_reads of them reads.
+  struct M20kPorts {
+    int single_reads = 1, single_writes = 1;
+    int double_total = 4, double_max_reads = 3;
+  } m20k_ports;
   // Registers an ALM with logic keeps; the rest pack registers / alms to an ALM of their own.
   double registers_per_logic_alm = 0;
   double kernel_clock_limit_mhz = 0;

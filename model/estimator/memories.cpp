@@ -286,18 +286,22 @@ PortDemand set_ports(const Levels& levels, const Banking& banking, MemoryEstimat
   return demand;
 }
 
-// A double-pumped replicate's four ports: each write takes one (a write goes to every
-// replicate), at most three, and the reads the rest, at most three and at least one.
-int double_pumped_write_ports(int writes) { return std::clamp(writes, 1, 3); }
-int double_pumped_read_ports(int writes) { return 4 - double_pumped_write_ports(writes); }
+// A double-pumped replicate's ports (four on an M20K): each write takes one (a write goes to every
+// replicate), leaving at least one read, and the reads the rest, up to the most reads it has.
+int double_pumped_write_ports(int writes, const Device::M20kPorts& p) {
+  return std::clamp(writes, 1, p.double_total - 1);
+}
+int double_pumped_read_ports(int writes, const Device::M20kPorts& p) {
+  return std::min(p.double_max_reads, p.double_total - double_pumped_write_ports(writes, p));
+}
 
-// A replicate has one read and one write port; double pumped, four ports, at most three reads.
-// Double pumping when more than one write needs it or it saves replicates.
-void set_replicates(MemoryEstimate& m) {
-  m.single_pumped_replicates = m.reads_per_bank;
-  const int double_read_ports = double_pumped_read_ports(m.writes_per_bank);
+// A replicate has the single-pumped ports (one read and one write on an M20K), double pumped
+// the ports above. Double pumping when the writes need it or it saves replicates.
+void set_replicates(const Device::M20kPorts& p, MemoryEstimate& m) {
+  m.single_pumped_replicates = (m.reads_per_bank + p.single_reads - 1) / p.single_reads;
+  const int double_read_ports = double_pumped_read_ports(m.writes_per_bank, p);
   m.double_pumped_replicates = (m.reads_per_bank + double_read_ports - 1) / double_read_ports;
-  const bool single_possible = m.writes_per_bank <= 1;
+  const bool single_possible = m.writes_per_bank <= p.single_writes;
   m.double_pumped = !single_possible || m.double_pumped_replicates < m.single_pumped_replicates;
   m.replicates = m.double_pumped ? m.double_pumped_replicates : m.single_pumped_replicates;
 }
@@ -348,12 +352,13 @@ void apply_bankwidth(const Attributes& attributes, Levels& levels, MemoryEstimat
 // The ports and pumping the kernel's attributes ask, over what the accesses imply:
 // numreadports / numwriteports set the ports, singlepump and doublepump the pumping, and
 // max_replicates caps the replicates (double pumped, unless singlepump, for the most ports).
-void apply_attributes(const Attributes& attributes, MemoryEstimate& m) {
+void apply_attributes(const Attributes& attributes, const Device::M20kPorts& ports,
+                      MemoryEstimate& m) {
   if (auto reads = attribute_value(attributes, "numreadports"); reads && *reads > 0)
     m.reads_per_bank = int(*reads);
   if (auto writes = attribute_value(attributes, "numwriteports"); writes && *writes > 0)
     m.writes_per_bank = int(*writes);
-  set_replicates(m);
+  set_replicates(ports, m);
   if (attributes.count("singlepump")) {
     m.double_pumped = false;
     m.replicates = m.single_pumped_replicates;
@@ -379,18 +384,20 @@ void apply_attributes(const Attributes& attributes, MemoryEstimate& m) {
 // The ports per bank the memory has: a single-pumped replicate one read and one write port, a
 // double-pumped one what double_pumped_*_ports give; never more than the ports the attributes
 // or the busiest level ask.
-LevelPorts ports_provided(const MemoryEstimate& m) {
-  if (!m.double_pumped) return {std::min(m.reads_per_bank, m.replicates), 1};
-  return {std::min(m.reads_per_bank, m.replicates * double_pumped_read_ports(m.writes_per_bank)),
-          double_pumped_write_ports(m.writes_per_bank)};
+LevelPorts ports_provided(const Device::M20kPorts& p, const MemoryEstimate& m) {
+  if (!m.double_pumped)
+    return {std::min(m.reads_per_bank, m.replicates * p.single_reads), p.single_writes};
+  return {std::min(m.reads_per_bank, m.replicates * double_pumped_read_ports(m.writes_per_bank, p)),
+          double_pumped_write_ports(m.writes_per_bank, p)};
 }
 
 // Accesses of a level beyond the ports take turns: "fewer ports than memory access instructions
 // ... leads to arbitrated access [and] a high loop II" (Intel HLS Compiler Pro Best Practices
 // Guide 683152, 7.4); the II of that level is the turns its busiest direction needs.
-void add_port_limits(const PortDemand& demand, const MemoryEstimate& m, PortLimits& limits) {
+void add_port_limits(const PortDemand& demand, const MemoryEstimate& m,
+                     const Device::M20kPorts& ports, PortLimits& limits) {
   if (m.implementation == "registers") return;  // a mux per read: as many reads as asked
-  const LevelPorts has = ports_provided(m);
+  const LevelPorts has = ports_provided(ports, m);
   for (const auto& [level, need] : demand) {
     const int read_turns = (need.reads + has.reads - 1) / std::max(1, has.reads);
     const int write_turns = (need.writes + has.writes - 1) / std::max(1, has.writes);
@@ -425,14 +432,14 @@ MemoryEstimate estimate_memory(const llvm::Value& object,
   if (numbanks && *numbanks > 0) banking = {size_t(*numbanks), 1, true};
   m.banks = int(banking.banks);
   const PortDemand demand = set_ports(levels, banking, m);
-  apply_attributes(attributes, m);
+  apply_attributes(attributes, a.device.m20k_ports, m);
   if (attributes.count("register")) {
     m.implementation = "registers";
     set_register_cost(a, m);
   } else {
     set_cost(a, m);
   }
-  add_port_limits(demand, m, limits);
+  add_port_limits(demand, m, a.device.m20k_ports, limits);
   return m;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -490,6 +491,27 @@ TEST(EstimatorSensitivity, SimdLanesThatScatterOverALocalMemoryNeedAPortEach) {
                        scattered.replicates * memory_at("0").resources.m20k_blocks);
     }
   }
+}
+
+// The ports of an M20K replicate are the device file's: a device whose double-pumped block had
+// six ports (five reads) serves eight scattered lanes with two replicates, not three.
+TEST(EstimatorSensitivity, AReplicatesPortsComeFromTheDeviceFile) {
+  std::ifstream in(model_data_dir() / "device_5SGXEA7N2F45C2.json");
+  auto device = nlohmann::json::parse(in);
+  device["aliases"] = nlohmann::json::array();
+  device["m20k_ports_double_pumped"]["value"] = {{"total", 6}, {"max_read", 5}};
+  const auto path = std::filesystem::temp_directory_path() / "threefold_six_port_m20k.json";
+  std::ofstream(path) << device.dump(2);
+  const std::map<std::string, std::string> scattered = {{"SIMD", "8"}, {"READ", "3"}};
+  EXPECT_EQ(only_kernel(estimate("local_simd.cl", scattered)).memories.at(0).replicates, 3);
+  EXPECT_EQ(
+      only_kernel(estimate("local_simd.cl", scattered, path.string())).memories.at(0).replicates,
+      2);
+  // Fewer ports than reads, or no read port, is no M20K.
+  device["m20k_ports_double_pumped"]["value"] = {{"total", 3}, {"max_read", 3}};
+  std::ofstream(path) << device.dump(2);
+  EXPECT_THROW(Device::load(path), std::runtime_error);
+  std::filesystem::remove(path);
 }
 
 // local_ports.cl: four reads and WRITES writes an iteration in one bank, ports set by attributes.
