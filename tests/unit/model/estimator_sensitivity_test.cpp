@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "designs/design_config.hpp"
 #include "estimator/design_estimate.hpp"
@@ -607,6 +609,44 @@ TEST(EstimatorSensitivity, ACrowdedInterconnectLowersTheDesignsClock) {
   EXPECT_NEAR(sixteen.fmax_mhz, one.fmax_mhz * (1 - interconnect_loss - utilisation_loss), 1e-9);
   EXPECT_LT(sixteen.fmax_mhz, one.fmax_mhz);
   EXPECT_NE(sixteen.fmax_reason.find("derated"), std::string::npos) << sixteen.fmax_reason;
+}
+
+// The Arria 10 fmax derating for utilisation is the least-squares line fmax = f0 (1 - s u)
+// through the Quartus fits of model/data/arria10_fits.csv (u: the ALMs used over the device's),
+// recomputed here from the file, not typed in.
+TEST(EstimatorCalibration, Arria10DeratingIsTheLineThroughThePublishedFits) {
+  const Device device = Device::find("arria10");
+  std::ifstream in(model_data_dir() / "arria10_fits.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  ASSERT_EQ(line.rfind("repo,commit,path,logic_used,logic_total,kernel_fmax_mhz,", 0), 0u) << line;
+  std::vector<std::pair<double, double>> fits;  // utilisation, fmax
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; fields.size() < 6 && std::getline(row, field, ',');)
+      fields.push_back(field);
+    ASSERT_EQ(fields.size(), 6u) << line;
+    EXPECT_EQ(std::stod(fields[4]), device.alms) << line;  // an Arria 10 GX 1150
+    fits.emplace_back(std::stod(fields[3]) / std::stod(fields[4]), std::stod(fields[5]));
+  }
+  ASSERT_GE(fits.size(), 30u);
+  double mean_u = 0, mean_f = 0;
+  for (const auto& [u, f] : fits) {
+    mean_u += u / double(fits.size());
+    mean_f += f / double(fits.size());
+  }
+  double covariance = 0, variance = 0;
+  for (const auto& [u, f] : fits) {
+    covariance += (u - mean_u) * (f - mean_f);
+    variance += (u - mean_u) * (u - mean_u);
+  }
+  const double slope = covariance / variance, f0 = mean_f - slope * mean_u;
+  std::printf("[ figures  ] %zu Arria 10 fits: fmax = %.1f MHz x (1 - %.3f u)\n", fits.size(), f0,
+              -slope / f0);
+  EXPECT_LT(slope, 0);  // a fuller device closes slower
+  EXPECT_EQ(device.fmax_derating.logic_utilisation_knee, 0);
+  EXPECT_NEAR(device.fmax_derating.loss_per_utilisation_above_knee, -slope / f0, 0.0005);
 }
 
 // The published-results set (model/data/published_results.json): every design whose kernels we
