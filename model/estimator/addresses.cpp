@@ -61,25 +61,31 @@ void accumulate_linear(const llvm::Value* v, int64_t scale, LinearAddress& out, 
   if ((out.terms[v] += scale) == 0) out.terms.erase(v);
 }
 
-// The value an integer cast or an extension within a register (instcombine's `ashr (shl x, k),
-// k` for sext (trunc x), and `and x, mask`) leaves unchanged in its low bits.
+// The value an extension leaves unchanged in at least its low 16 bits (every lane of a work-group
+// of up to 65,536 work-items): a sign or zero extension, a truncation to 16 bits or more, and
+// instcombine's in-register forms of them, `ashr (shl x, k), k` and `and x, mask`.
 const llvm::Value* through_extensions(const llvm::Value* v) {
+  constexpr unsigned kept_bits = 16;
   for (int depth = 0; depth < 8; ++depth) {
-    if (auto* cast = llvm::dyn_cast<llvm::CastInst>(v); cast && cast->getType()->isIntegerTy()) {
-      v = cast->getOperand(0);
+    if (llvm::isa<llvm::SExtInst>(v) || llvm::isa<llvm::ZExtInst>(v) ||
+        (llvm::isa<llvm::TruncInst>(v) && v->getType()->getIntegerBitWidth() >= kept_bits)) {
+      v = llvm::cast<llvm::CastInst>(v)->getOperand(0);
       continue;
     }
     auto* bin = llvm::dyn_cast<llvm::BinaryOperator>(v);
     auto* amount = bin ? llvm::dyn_cast<llvm::ConstantInt>(bin->getOperand(1)) : nullptr;
-    if (!amount) break;
+    if (!amount || !bin->getType()->isIntegerTy()) break;
+    const unsigned width = bin->getType()->getIntegerBitWidth();
     auto* shl = llvm::dyn_cast<llvm::BinaryOperator>(bin->getOperand(0));
     const bool shifted_back = (bin->getOpcode() == llvm::Instruction::AShr ||
                                bin->getOpcode() == llvm::Instruction::LShr) &&
                               shl && shl->getOpcode() == llvm::Instruction::Shl &&
-                              shl->getOperand(1) == amount;
+                              shl->getOperand(1) == amount &&
+                              amount->getValue().ult(width - kept_bits + 1);
     if (shifted_back) {
       v = shl->getOperand(0);
-    } else if (bin->getOpcode() == llvm::Instruction::And && amount->getValue().isMask()) {
+    } else if (bin->getOpcode() == llvm::Instruction::And && amount->getValue().isMask() &&
+               amount->getValue().countTrailingOnes() >= kept_bits) {
       v = bin->getOperand(0);
     } else {
       break;
@@ -107,8 +113,8 @@ bool depends_on_lane(const llvm::Value& value) {
   while (!pending.empty()) {
     const llvm::Value* v = pending.back();
     pending.pop_back();
-    if (!seen.insert(v).second || seen.size() > 4096) continue;
-    if (is_lane_id(v)) return true;
+    if (!seen.insert(v).second) continue;
+    if (seen.size() > 4096 || is_lane_id(v)) return true;  // too far to tell: assume it does
     if (const auto* inst = llvm::dyn_cast<llvm::Instruction>(v))
       for (const llvm::Use& use : inst->operands()) pending.push_back(use.get());
   }

@@ -186,16 +186,27 @@ Device Device::load(const std::filesystem::path& path) {
   for (const auto& shape : j.at("m20k_shapes").at("value"))
     d.m20k_shapes.push_back({shape[0], shape[1]});
   d.register_fifo_max_bits = value_of(j, "register_fifo_max_bits");
-  const auto& single = j.at("m20k_ports_single_pumped").at("value");
-  const auto& pumped = j.at("m20k_ports_double_pumped").at("value");
-  d.m20k_ports = {single.at("read").get<int>(), single.at("write").get<int>(),
-                  pumped.at("total").get<int>(), pumped.at("max_read").get<int>()};
-  if (d.m20k_ports.single_reads < 1 || d.m20k_ports.single_writes < 1 ||
-      d.m20k_ports.double_max_reads < 1 ||
-      d.m20k_ports.double_total <= d.m20k_ports.double_max_reads)
-    throw std::runtime_error(path.string() +
-                             ": m20k_ports_single_pumped needs a read and a write port, "
-                             "m20k_ports_double_pumped a read and more ports than reads");
+  const auto port = [&](const char* field, const char* key) {
+    if (!j.contains(field) || !j.at(field).contains("value") ||
+        !j.at(field).at("value").contains(key))
+      throw std::runtime_error(path.string() + ": no " + field + ".value." + key +
+                               " (the ports of one M20K replicate)");
+    return j.at(field).at("value").at(key).get<int>();
+  };
+  d.m20k_ports = {
+      port("m20k_ports_single_pumped", "read"), port("m20k_ports_single_pumped", "write"),
+      port("m20k_ports_double_pumped", "total"), port("m20k_ports_double_pumped", "max_read")};
+  const Device::M20kPorts& p = d.m20k_ports;
+  if (p.single_reads < 1 || p.single_writes < 1)
+    throw std::runtime_error(fmt::format(
+        "{}: m20k_ports_single_pumped has {} read and {} write ports; a replicate needs one of "
+        "each at least",
+        path.string(), p.single_reads, p.single_writes));
+  if (p.double_max_reads < 1 || p.double_total <= p.double_max_reads)
+    throw std::runtime_error(fmt::format(
+        "{}: m20k_ports_double_pumped has {} ports, at most {} reads; it needs a read port and "
+        "more ports than reads (the rest for the writes)",
+        path.string(), p.double_total, p.double_max_reads));
   // Required: without it every register would cost a quarter of an ALM of its own.
   if (!j.contains("registers_per_logic_alm"))
     throw std::runtime_error(path.string() +

@@ -65,8 +65,8 @@ struct Device {
   // The ports of one M20K replicate: single pumped (a simple dual-port block), and double pumped
   // (the block at twice the kernel clock): ports in all, at most double_max_reads of them reads.
   struct M20kPorts {
-    int single_reads = 1, single_writes = 1;
-    int double_total = 4, double_max_reads = 3;
+    int single_reads = 0, single_writes = 0;
+    int double_total = 0, double_max_reads = 0;
   } m20k_ports;
   // Registers an ALM with logic keeps; the rest pack registers / alms to an ALM of their own.
   double registers_per_logic_alm = 0;

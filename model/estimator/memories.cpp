@@ -244,7 +244,6 @@ Banking infer_banking(const Levels& levels) {
 // starts in is not known, but its accesses' banks differ as their offsets do), times its
 // scattered lanes (any of them may meet in one bank).
 int group_ports(const Group& g, const Banking& b) {
-  if (!b.forced && g.offsets.size() == b.banks) return g.scattered_lanes;
   const auto banks = int64_t(b.banks);
   std::map<int64_t, int> per_bank;
   for (const int64_t offset : g.offsets) {
@@ -381,9 +380,9 @@ void apply_attributes(const Attributes& attributes, const Device::M20kPorts& por
   for (const auto& [name, values] : attributes) m.attributes.push_back(name);
 }
 
-// The ports per bank the memory has: a single-pumped replicate one read and one write port, a
-// double-pumped one what double_pumped_*_ports give; never more than the ports the attributes
-// or the busiest level ask.
+// The ports per bank the memory has: a single-pumped replicate's and a double-pumped one's as the
+// device file gives them (double_pumped_*_ports); never more than the ports the attributes or
+// the busiest level ask.
 LevelPorts ports_provided(const Device::M20kPorts& p, const MemoryEstimate& m) {
   if (!m.double_pumped)
     return {std::min(m.reads_per_bank, m.replicates * p.single_reads), p.single_writes};

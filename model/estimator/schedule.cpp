@@ -71,24 +71,36 @@ LevelSchedule schedule_level(const std::vector<const llvm::BasicBlock*>& blocks,
 
 // ---- the II and its reason -------------------------------------------------------------------
 
-// A path from a loop header's phi around to the value it receives from the latch: the
-// loop-carried register dependence the II must cover.
+// The paths from a loop header's phi around to the value it receives from the latch: the
+// loop-carried register dependence the II must cover. Paths through a multi-cycle operation (a
+// multiply, a floating-point core, a memory, an operation the cost model does not price) keep
+// their cycles; paths of single-cycle operations only can be chained (chained_cycles).
 struct Recurrence {
-  int cycles = 0;         // its longest latency
-  double chain_ns = 0;    // its longest delay, operation after operation, fanout routing included
-  bool chainable = true;  // only single-cycle operations: aoc can chain them within one cycle
+  int fixed_cycles = -1;  // the longest latency of the paths that keep their cycles; -1: none
+  int chain_cycles = -1;  // the longest latency of the chainable paths; -1: none
+  double chain_ns = 0;    // their longest delay, operation after operation, fanout routing included
   const llvm::Instruction* next = nullptr;  // the value the latch hands back
+  int bits = 0;                             // the carried value's
+};
+
+// A chainable recurrence of a loop, kept to bound the clock once the loop's II is known.
+struct Chain {
+  int cycles = 0;
+  double ns = 0;
+  const llvm::Instruction* next = nullptr;
+  int bits = 0;
 };
 
 struct IiLimit {
   int ii = 1;
   std::string reason = "no loop-carried dependence longer than a cycle";
-  std::optional<Recurrence> chained;  // the slowest recurrence chained into the II's cycles
-  int chained_bits = 0;
+  bool chained_into_ii = false;  // the II is a chain's, compressed below its operations' cycles
+  std::vector<Chain> chains;
 };
 
 // Only what depends on the phi is walked (in schedule order), so a kernel of thousands of
-// loop-carried values (an unrolled shift register) stays linear.
+// loop-carried values (an unrolled shift register) stays linear. A phi of the loop body (a
+// branch the if-conversion kept) passes the longest of its incoming paths on.
 Recurrence recurrence_of(const llvm::PHINode& phi, const llvm::Loop& loop, const LevelSchedule& s,
                          const std::map<const llvm::Instruction*, size_t>& position,
                          const Analysis& a) {
@@ -103,12 +115,13 @@ Recurrence recurrence_of(const llvm::PHINode& phi, const llvm::Loop& loop, const
     pending.pop_back();
     for (const llvm::User* user : inst->users()) {
       auto* u = llvm::dyn_cast<llvm::Instruction>(user);
-      if (!u || llvm::isa<llvm::PHINode>(u)) continue;
+      if (!u || (llvm::isa<llvm::PHINode>(u) && u->getParent() == loop.getHeader())) continue;
       const auto at = position.find(u);
       if (at != position.end() && reached.emplace(at->second, u).second) pending.push_back(u);
     }
   }
-  std::map<const llvm::Instruction*, Recurrence> path{{&phi, {}}};
+  std::map<const llvm::Instruction*, Recurrence> path;
+  path[&phi].chain_cycles = 0;
   for (const auto& [at, inst] : reached) {
     std::optional<Recurrence> best;
     for (const llvm::Use& use : inst->operands()) {
@@ -116,39 +129,59 @@ Recurrence recurrence_of(const llvm::PHINode& phi, const llvm::Loop& loop, const
       const auto it = def ? path.find(def) : path.end();
       if (it == path.end()) continue;
       if (!best) best = it->second;
-      best->cycles = std::max(best->cycles, it->second.cycles);
+      best->fixed_cycles = std::max(best->fixed_cycles, it->second.fixed_cycles);
+      best->chain_cycles = std::max(best->chain_cycles, it->second.chain_cycles);
       best->chain_ns = std::max(best->chain_ns, it->second.chain_ns);
-      best->chainable = best->chainable && it->second.chainable;
     }
     if (!best) continue;
     const int latency = latency_of(*inst, a);
-    best->cycles += latency;
-    best->chain_ns += operation_delay_ns(*inst, a);
-    best->chainable = best->chainable && latency <= 1;
+    const std::string cls = op_class(*inst);
+    const bool priced = llvm::isa<llvm::PHINode>(inst) || cls.empty() || a.costs.find(cls);
+    if (priced && latency <= 1) {
+      if (best->fixed_cycles >= 0) best->fixed_cycles += latency;
+      if (best->chain_cycles >= 0) {
+        best->chain_cycles += latency;
+        best->chain_ns += operation_delay_ns(*inst, a);
+      }
+    } else {
+      best->fixed_cycles = std::max(best->fixed_cycles, best->chain_cycles) + latency;
+      best->chain_cycles = -1;
+      best->chain_ns = 0;
+    }
     path[inst] = *best;
   }
   const auto it = path.find(next);
   if (it == path.end()) return {};
   Recurrence r = it->second;
   r.next = next;
+  r.bits = bits_of(phi.getType(), a.layout);
   return r;
 }
 
-// A recurrence of single-cycle operations is chained, not registered op by op: into one cycle
-// when its delay fits the scheduler's target clock, else into as few as fit it. aoc, given no
-// fmax target of the kernel's, trades fmax for II ("use heuristic to achieve best fMAX/II
-// trade-off", Intel HLS Compiler Pro Best Practices Guide 683152, 6.1; a loop-carried dependence
-// is the fMAX bottleneck it then reports), and the chain bounds the clock (estimate_loop). One
-// through multi-cycle operations (a multiply, a floating-point core, a memory) keeps its cycles.
+// A recurrence of single-cycle operations is chained, not registered operation by operation:
+// into one cycle when its delay fits the scheduler's target clock, else into as few as fit it,
+// and the chain bounds the clock (add_chain_clock). The HLS compiler documents this trade for
+// a kernel without an fmax target ("use heuristic to achieve best fMAX/II trade-off", Intel HLS
+// Compiler Pro Best Practices Guide 683152, 6.1; a loop-carried dependence is the fMAX
+// bottleneck it then reports), applied to aoc by analogy.
 double scheduler_target_mhz(const Analysis& a) {
   return a.kernel.scheduler_target_fmax_mhz > 0 ? a.kernel.scheduler_target_fmax_mhz
                                                 : a.device.scheduler_target_fmax_mhz;
 }
 
+std::string scheduler_target_text(const Analysis& a) {
+  return fmt::format("{} {:.0f} MHz",
+                     a.kernel.scheduler_target_fmax_mhz > 0
+                         ? "the kernel's scheduler_target_fmax_mhz,"
+                         : "the scheduler's default target,",
+                     scheduler_target_mhz(a));
+}
+
 int chained_cycles(const Recurrence& rec, const Analysis& a) {
   const double budget_ns = 1000.0 / scheduler_target_mhz(a) - a.costs.register_setup_ns;
-  if (budget_ns <= 0) return rec.cycles;
-  return std::clamp(int(std::ceil(rec.chain_ns / budget_ns - 1e-9)), 1, std::max(1, rec.cycles));
+  const int most = std::max(1, rec.chain_cycles);
+  if (budget_ns <= 0) return most;
+  return std::clamp(int(std::ceil(rec.chain_ns / budget_ns - 1e-9)), 1, most);
 }
 
 void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const Analysis& a,
@@ -157,25 +190,28 @@ void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const An
   for (const llvm::Instruction* inst : s.order) position.emplace(inst, position.size());
   for (const llvm::PHINode& phi : loop.getHeader()->phis()) {
     const Recurrence rec = recurrence_of(phi, loop, s, position, a);
-    if (rec.cycles <= 1) continue;
-    const int cycles = rec.chainable ? chained_cycles(rec, a) : rec.cycles;
-    if (rec.chainable && (!limit.chained || rec.chain_ns > limit.chained->chain_ns)) {
-      limit.chained = rec;
-      limit.chained_bits = bits_of(phi.getType(), a.layout);
+    const int chained = rec.chain_cycles >= 0 ? chained_cycles(rec, a) : 0;
+    if (rec.chain_cycles >= 0)
+      limit.chains.push_back({rec.chain_cycles, rec.chain_ns, rec.next, rec.bits});
+    const int cycles = std::max(rec.fixed_cycles, chained);
+    if (cycles > limit.ii) {
+      limit.ii = cycles;
+      limit.chained_into_ii = chained == cycles && rec.chain_cycles > chained;
+      limit.reason =
+          limit.chained_into_ii
+              ? fmt::format(
+                    "loop-carried dependence through a register ({}-bit value, {} cycles "
+                    "of single-cycle operations, {:.2f} ns, chained into {} cycles at {})",
+                    rec.bits, rec.chain_cycles, rec.chain_ns, chained, scheduler_target_text(a))
+              : fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
+                            rec.bits, cycles);
+    } else if (limit.ii == 1 && rec.chain_cycles > 1 && !limit.chained_into_ii) {
+      limit.chained_into_ii = true;  // a chain compressed into the one cycle
+      limit.reason = fmt::format(
+          "loop-carried dependence through a register ({}-bit value, {} cycles of single-cycle "
+          "operations, {:.2f} ns) chained into 1 cycle at {} (it bounds the clock)",
+          rec.bits, rec.chain_cycles, rec.chain_ns, scheduler_target_text(a));
     }
-    if (cycles <= limit.ii) continue;
-    limit.ii = cycles;
-    limit.reason =
-        rec.chainable
-            ? fmt::format(
-                  "loop-carried dependence through a register ({}-bit value, {} cycles of "
-                  "single-cycle operations, {:.2f} ns, chained into {} at {} {:.0f} MHz)",
-                  bits_of(phi.getType(), a.layout), rec.cycles, rec.chain_ns, cycles,
-                  a.kernel.scheduler_target_fmax_mhz > 0 ? "the kernel's scheduler_target_fmax_mhz,"
-                                                         : "the scheduler's default target,",
-                  scheduler_target_mhz(a))
-            : fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
-                          bits_of(phi.getType(), a.layout), rec.cycles);
   }
 }
 
@@ -322,18 +358,22 @@ IiLimit initiation_interval(const llvm::Loop& loop, const LevelSchedule& s,
 
 // ---- loops and the kernel --------------------------------------------------------------------
 
-// A recurrence chained into the II's cycles: each of them holds its share of the chain's delay
-// and a register setup, so the clock falls to what that period allows.
-void add_chained_recurrence(const Recurrence& rec, int bits, const Analysis& a, LoopEstimate& e) {
-  const double period_ns = rec.chain_ns / e.ii + a.costs.register_setup_ns;
-  e.recurrence_fmax_mhz = 1000.0 / period_ns;
-  const std::string chain = fmt::format(
-      "loop-carried dependence through a register ({}-bit value at {}, {} cycles of single-cycle "
-      "operations, {:.2f} ns) chained into {} cycle{}",
-      bits, line_of(*rec.next), rec.cycles, rec.chain_ns, e.ii, e.ii == 1 ? "" : "s");
-  e.recurrence_fmax_reason =
-      fmt::format("{} at {}: {:.2f} ns a cycle", chain, e.location, period_ns);
-  if (e.ii == 1 && e.ii_reason == IiLimit{}.reason) e.ii_reason = chain + " (it bounds the clock)";
+// The loop's chains, each spread over as many of the II's cycles as it has operation cycles:
+// each cycle holds its share of the chain's delay and a register setup, so the clock is at most
+// what the slowest chain's share allows.
+void add_chain_clock(const std::vector<Chain>& chains, const Analysis& a, LoopEstimate& e) {
+  for (const Chain& chain : chains) {
+    const int spread = std::max(1, std::min(chain.cycles, e.ii));
+    const double period_ns = chain.ns / spread + a.costs.register_setup_ns;
+    const double mhz = 1000.0 / period_ns;
+    if (e.recurrence_fmax_mhz && *e.recurrence_fmax_mhz <= mhz) continue;
+    e.recurrence_fmax_mhz = mhz;
+    e.recurrence_fmax_reason = fmt::format(
+        "loop-carried dependence through a register ({}-bit value at {}, {:.2f} ns of "
+        "single-cycle operations) chained into {} cycle{} at {}: {:.2f} ns a cycle",
+        chain.bits, line_of(*chain.next), chain.ns, spread, spread == 1 ? "" : "s", e.location,
+        period_ns);
+  }
 }
 
 LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm::Function& f,
@@ -350,8 +390,7 @@ LoopEstimate estimate_loop(const llvm::Loop& loop, const LevelSchedule& s, llvm:
   IiLimit limit = initiation_interval(loop, s, se, f, a, ports);
   e.ii = limit.ii;
   e.ii_reason = std::move(limit.reason);
-  if (limit.chained && limit.chained->cycles > e.ii)
-    add_chained_recurrence(*limit.chained, limit.chained_bits, a, e);
+  add_chain_clock(limit.chains, a, e);
   if (const auto n = loop_property(loop, "threefold.speculated_iterations"); n && *n > 0)
     e.speculated_iterations = int(*n);
   e.coalesced = loop_property(loop, "threefold.loop_coalesce").has_value();

@@ -4,6 +4,7 @@
 // model/data/stratixv_costs.json, never typed in here.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -386,7 +387,8 @@ TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheCloc
   const KernelEstimate one = only_kernel(estimate("recurrence_chain.cl", {{"STEPS", "1"}}));
   ASSERT_EQ(one.loops.size(), 1u);
   EXPECT_EQ(one.loops[0].ii, 1);  // one add: a cycle, nothing to chain
-  EXPECT_FALSE(one.loops[0].recurrence_fmax_mhz.has_value());
+  EXPECT_EQ(one.loops[0].ii_reason, "no loop-carried dependence longer than a cycle");
+  EXPECT_EQ(one.fmax_reason.find("loop-carried"), std::string::npos) << one.fmax_reason;
   std::map<int, double> chain_ns;
   std::map<int, int> ii;
   for (const int steps : {2, 4, 8}) {
@@ -407,15 +409,20 @@ TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheCloc
   EXPECT_EQ(ii[2], 1);
   EXPECT_LT(ii[2], ii[4]);
   EXPECT_LT(ii[4], ii[8]);
-  // Each step adds the same delay.
-  EXPECT_NEAR(chain_ns[8] - chain_ns[4], 2 * (chain_ns[4] - chain_ns[2]), 1e-9);
+  // Each step adds an add's and an exclusive-or's delay (each feeds only the next: no routing).
+  const double step_ns = stratixv().op("add").delay_ns + stratixv().op("logic").delay_ns;
+  EXPECT_NEAR(chain_ns[4] - chain_ns[2], 2 * step_ns, 1e-9);
+  EXPECT_NEAR(chain_ns[8] - chain_ns[4], 4 * step_ns, 1e-9);
+  EXPECT_GE(chain_ns[2], 2 * step_ns - 1e-9);
   // A multiply in the chain: its cycles and the adds' are the II, and the clock is not bounded.
   const KernelEstimate multiply =
       only_kernel(estimate("recurrence_chain.cl", {{"STEPS", "2"}, {"MULTIPLY", "1"}}));
   ASSERT_EQ(multiply.loops.size(), 1u);
   EXPECT_EQ(multiply.loops[0].ii,
             2 * stratixv().op("add").latency_cycles + stratixv().op("multiply").latency_cycles);
-  EXPECT_FALSE(multiply.loops[0].recurrence_fmax_mhz.has_value());
+  EXPECT_EQ(multiply.loops[0].ii_reason.find("chained"), std::string::npos)
+      << multiply.loops[0].ii_reason;
+  EXPECT_EQ(multiply.fmax_reason.find("loop-carried"), std::string::npos) << multiply.fmax_reason;
   // The kernel's own target: a slower clock fits the whole chain in one cycle, a faster one
   // spreads it over more.
   const auto at = [](const char* mhz) {
@@ -428,6 +435,42 @@ TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheCloc
   EXPECT_NEAR(*slow.recurrence_fmax_mhz, 1000.0 / (chain_ns[4] + setup_ns), 1e-9);
   EXPECT_EQ(fast.ii, int(std::ceil(chain_ns[4] / (1000.0 / 400 - setup_ns) - 1e-9)));
   EXPECT_GT(fast.ii, ii[4]);
+}
+
+// recurrence_shapes.cl: a value updated on some iterations only keeps its floating-point add's
+// cycles through the branch's phi; a value taking either a chain or a multiply needs the longer
+// of the chain's chained cycles and the multiply's; a chain of operations of no cycle each fits
+// one cycle and bounds the clock.
+TEST(EstimatorSensitivity, ALoopCarriedValueKeepsItsCyclesThroughBranchesAndEitherPath) {
+  const DesignEstimate d = estimate("recurrence_shapes.cl");
+  ASSERT_EQ(d.kernels.size(), 3u);
+  const auto kernel = [&](const std::string& name) -> const KernelEstimate& {
+    for (const KernelEstimate& k : d.kernels)
+      if (k.name == name) return k;
+    throw std::runtime_error("no kernel " + name);
+  };
+  const KernelEstimate& branch = kernel("branch");
+  ASSERT_EQ(branch.loops.size(), 1u);
+  EXPECT_EQ(branch.loops[0].ii, stratixv().op("fadd_f32").latency_cycles)
+      << branch.loops[0].ii_reason;
+
+  const KernelEstimate& mixed = kernel("mixed");
+  ASSERT_EQ(mixed.loops.size(), 1u);
+  EXPECT_GT(mixed.loops[0].ii, stratixv().op("multiply").latency_cycles);  // the chain's cycles
+  EXPECT_NE(mixed.loops[0].ii_reason.find("chained into"), std::string::npos)
+      << mixed.loops[0].ii_reason;
+  ASSERT_TRUE(mixed.loops[0].recurrence_fmax_mhz.has_value());
+  EXPECT_DOUBLE_EQ(mixed.fmax_mhz, *mixed.loops[0].recurrence_fmax_mhz) << mixed.fmax_reason;
+
+  const KernelEstimate& xorshift = kernel("xorshift");
+  ASSERT_EQ(xorshift.loops.size(), 1u);
+  EXPECT_EQ(xorshift.loops[0].ii, 1);
+  ASSERT_TRUE(xorshift.loops[0].recurrence_fmax_mhz.has_value());
+  // Twelve exclusive-ors in one cycle: at least their delay and a register setup.
+  EXPECT_LE(*xorshift.loops[0].recurrence_fmax_mhz,
+            1000.0 / (12 * stratixv().op("logic").delay_ns + stratixv().register_setup_ns) + 1e-9);
+  EXPECT_DOUBLE_EQ(xorshift.fmax_mhz, *xorshift.loops[0].recurrence_fmax_mhz)
+      << xorshift.fmax_reason;
 }
 
 // Programming Guide 683342, 5.2.4: max_concurrency N lets at most N iterations be in flight.
@@ -457,9 +500,10 @@ TEST(EstimatorSensitivity, MaxConcurrencyStretchesTheIiToTheLatencyOverN) {
 TEST(EstimatorSensitivity, SimdLanesThatScatterOverALocalMemoryNeedAPortEach) {
   std::ifstream file(model_data_dir() / "device_5SGXEA7N2F45C2.json");
   const auto device = nlohmann::json::parse(file);
-  // A double-pumped replicate's ports beside the one write each replicate takes.
+  // A double-pumped replicate's read ports beside the one write each replicate takes.
+  const auto& pumped = device.at("m20k_ports_double_pumped").at("value");
   const int read_ports =
-      device.at("m20k_ports_double_pumped").at("value").at("total").get<int>() - 1;
+      std::min(pumped.at("max_read").get<int>(), pumped.at("total").get<int>() - 1);
   for (const int simd : {1, 2, 4, 8}) {
     SCOPED_TRACE(simd);
     const auto memory_at = [&](const char* read) {
@@ -482,6 +526,10 @@ TEST(EstimatorSensitivity, SimdLanesThatScatterOverALocalMemoryNeedAPortEach) {
       EXPECT_EQ(m.replicates, 1);
       EXPECT_FALSE(m.arbitrated);
     }
+    const MemoryEstimate strided = memory_at("2");  // two lanes' words in every other bank
+    EXPECT_EQ(strided.banks, simd);
+    EXPECT_EQ(strided.reads_per_bank, std::min(simd, 2));
+    EXPECT_FALSE(strided.arbitrated);
     const MemoryEstimate scattered = memory_at("3");
     EXPECT_EQ(scattered.banks, simd);
     EXPECT_EQ(scattered.reads_per_bank, simd);
@@ -501,14 +549,18 @@ TEST(EstimatorSensitivity, AReplicatesPortsComeFromTheDeviceFile) {
   std::ifstream in(model_data_dir() / "device_5SGXEA7N2F45C2.json");
   auto device = nlohmann::json::parse(in);
   device["aliases"] = nlohmann::json::array();
+  const auto& pumped = device.at("m20k_ports_double_pumped").at("value");
+  const int reads = std::min(pumped.at("max_read").get<int>(), pumped.at("total").get<int>() - 1);
   device["m20k_ports_double_pumped"]["value"] = {{"total", 6}, {"max_read", 5}};
-  const auto path = std::filesystem::temp_directory_path() / "threefold_six_port_m20k.json";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("threefold_six_port_m20k_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << device.dump(2);
   const std::map<std::string, std::string> scattered = {{"SIMD", "8"}, {"READ", "3"}};
-  EXPECT_EQ(only_kernel(estimate("local_simd.cl", scattered)).memories.at(0).replicates, 3);
+  EXPECT_EQ(only_kernel(estimate("local_simd.cl", scattered)).memories.at(0).replicates,
+            (8 + reads - 1) / reads);
   EXPECT_EQ(
       only_kernel(estimate("local_simd.cl", scattered, path.string())).memories.at(0).replicates,
-      2);
+      (8 + 5 - 1) / 5);
   // Fewer ports than reads, or no read port, is no M20K.
   device["m20k_ports_double_pumped"]["value"] = {{"total", 3}, {"max_read", 3}};
   std::ofstream(path) << device.dump(2);
@@ -646,7 +698,7 @@ TEST(EstimatorCalibration, Arria10DeratingIsTheLineThroughThePublishedFits) {
               -slope / f0);
   EXPECT_LT(slope, 0);  // a fuller device closes slower
   EXPECT_EQ(device.fmax_derating.logic_utilisation_knee, 0);
-  EXPECT_NEAR(device.fmax_derating.loss_per_utilisation_above_knee, -slope / f0, 0.0005);
+  EXPECT_NEAR(device.fmax_derating.loss_per_utilisation_above_knee, -slope / f0, 0.0001);
 }
 
 // The published-results set (model/data/published_results.json): every design whose kernels we
