@@ -27,6 +27,11 @@ size_t fanout_of(const llvm::Instruction& inst) {
   return std::max<size_t>(1, std::distance(inst.user_begin(), inst.user_end()));
 }
 
+double delay_ns(const llvm::Instruction& inst, const OperationCost& cost, const Analysis& a) {
+  return cost.delay_ns +
+         a.costs.routing_ns_per_fanout_doubling * std::log2(double(fanout_of(inst)));
+}
+
 struct Stage {
   double ns = 0;
   std::string what;  // the operation, where, its width and fanout
@@ -39,8 +44,9 @@ Stage slowest_stage(const llvm::Function& f, const Analysis& a) {
   for (const llvm::BasicBlock& block : f) {
     for (const llvm::Instruction& inst : block) {
       const std::string cls = op_class(inst);
-      if (cls.empty() || !a.costs.find(cls)) continue;  // nothing, or unmodelled
-      const double stage_ns = operation_delay_ns(inst, a) + a.costs.register_setup_ns;
+      const OperationCost* cost = cls.empty() ? nullptr : a.costs.find(cls);
+      if (!cost) continue;  // nothing, or unmodelled
+      const double stage_ns = delay_ns(inst, *cost, a) + a.costs.register_setup_ns;
       if (stage_ns > worst.ns) {
         worst.ns = stage_ns;
         worst.what =
@@ -57,9 +63,7 @@ Stage slowest_stage(const llvm::Function& f, const Analysis& a) {
 double operation_delay_ns(const llvm::Instruction& inst, const Analysis& a) {
   const std::string cls = op_class(inst);
   const OperationCost* cost = cls.empty() ? nullptr : a.costs.find(cls);
-  if (!cost) return 0;
-  return cost->delay_ns +
-         a.costs.routing_ns_per_fanout_doubling * std::log2(double(fanout_of(inst)));
+  return cost ? delay_ns(inst, *cost, a) : 0;
 }
 
 void estimate_kernel_fmax(const llvm::Function& f, const Analysis& a, KernelEstimate& k) {

@@ -95,7 +95,16 @@ struct IiLimit {
   int ii = 1;
   std::string reason = "no loop-carried dependence longer than a cycle";
   bool chained_into_ii = false;  // the II is a chain's, compressed below its operations' cycles
+  int unchained_ii = 1;          // the II of everything but the chains: what #pragma ii cannot cut
   std::vector<Chain> chains;
+  // A limit of `cycles` for `why`; `chained`: a chain's, which #pragma ii may chain tighter.
+  void raise(int cycles, std::string why, bool chained = false) {
+    if (!chained) unchained_ii = std::max(unchained_ii, cycles);
+    if (cycles <= ii) return;
+    ii = cycles;
+    reason = std::move(why);
+    chained_into_ii = chained;
+  }
 };
 
 // Only what depends on the phi is walked (in schedule order), so a kernel of thousands of
@@ -184,6 +193,14 @@ int chained_cycles(const Recurrence& rec, const Analysis& a) {
   return std::clamp(int(std::ceil(rec.chain_ns / budget_ns - 1e-9)), 1, most);
 }
 
+std::string chained_reason(const Recurrence& rec, int cycles, const Analysis& a) {
+  return fmt::format(
+      "loop-carried dependence through a register ({}-bit value, {} cycles of single-cycle "
+      "operations, {:.2f} ns) chained into {} cycle{} at {}{}",
+      rec.bits, rec.chain_cycles, rec.chain_ns, cycles, cycles == 1 ? "" : "s",
+      scheduler_target_text(a), cycles == 1 ? " (it bounds the clock)" : "");
+}
+
 void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const Analysis& a,
                         IiLimit& limit) {
   std::map<const llvm::Instruction*, size_t> position;
@@ -194,23 +211,18 @@ void limit_by_registers(const llvm::Loop& loop, const LevelSchedule& s, const An
     if (rec.chain_cycles >= 0)
       limit.chains.push_back({rec.chain_cycles, rec.chain_ns, rec.next, rec.bits});
     const int cycles = std::max(rec.fixed_cycles, chained);
+    const bool compressed = chained == cycles && rec.chain_cycles > chained;
+    limit.unchained_ii = std::max(limit.unchained_ii, rec.fixed_cycles);  // no pragma cuts it
     if (cycles > limit.ii) {
-      limit.ii = cycles;
-      limit.chained_into_ii = chained == cycles && rec.chain_cycles > chained;
-      limit.reason =
-          limit.chained_into_ii
-              ? fmt::format(
-                    "loop-carried dependence through a register ({}-bit value, {} cycles "
-                    "of single-cycle operations, {:.2f} ns, chained into {} cycles at {})",
-                    rec.bits, rec.chain_cycles, rec.chain_ns, chained, scheduler_target_text(a))
-              : fmt::format("loop-carried dependence through a register ({}-bit value, {} cycles)",
-                            rec.bits, cycles);
+      limit.raise(cycles,
+                  compressed ? chained_reason(rec, cycles, a)
+                             : fmt::format("loop-carried dependence through a register ({}-bit "
+                                           "value, {} cycles)",
+                                           rec.bits, cycles),
+                  compressed);
     } else if (limit.ii == 1 && rec.chain_cycles > 1 && !limit.chained_into_ii) {
       limit.chained_into_ii = true;  // a chain compressed into the one cycle
-      limit.reason = fmt::format(
-          "loop-carried dependence through a register ({}-bit value, {} cycles of single-cycle "
-          "operations, {:.2f} ns) chained into 1 cycle at {} (it bounds the clock)",
-          rec.bits, rec.chain_cycles, rec.chain_ns, scheduler_target_text(a));
+      limit.reason = chained_reason(rec, 1, a);
     }
   }
 }
@@ -248,13 +260,12 @@ void limit_by_memory_pairs(const llvm::Value* object,
     for (const llvm::Instruction* store : accesses) {
       if (!llvm::isa<llvm::StoreInst>(store)) continue;
       const int rec = std::max(0, s.finish.at(store) - s.start.at(load));
-      if (rec > limit.ii) {
-        limit.ii = rec;
-        limit.reason = fmt::format(
-            "loop-carried dependence through memory {} (load {} -> store {}, {} cycles)",
-            object_name(object, f), location_of(load->getDebugLoc()),
-            location_of(store->getDebugLoc()), rec);
-      }
+      if (rec > limit.ii)
+        limit.raise(
+            rec, fmt::format("loop-carried dependence through memory {} (load {} -> store {}, {} "
+                             "cycles)",
+                             object_name(object, f), location_of(load->getDebugLoc()),
+                             location_of(store->getDebugLoc()), rec));
     }
   }
 }
@@ -291,10 +302,24 @@ std::optional<int64_t> loop_property(const llvm::Loop& loop, const char* name) {
   return std::nullopt;
 }
 
+// #pragma ii N (Programming Guide 683846, 5.2.6): the loop's II is N, and aoc stops with an error
+// when it cannot achieve it. Only a chain (limit_by_registers) gives way: it is chained into N
+// cycles and the clock falls (add_chain_clock), as the HLS compiler does when an II is asked and
+// no fmax (683152, 6.1).
 void limit_by_pragma(const llvm::Loop& loop, IiLimit& limit) {
-  if (const auto asked = loop_property(loop, loop_ii_metadata); asked && *asked > limit.ii) {
-    limit.ii = int(*asked);
-    limit.reason = fmt::format("#pragma ii {}", limit.ii);
+  const auto asked = loop_property(loop, loop_ii_metadata);
+  if (!asked || *asked <= 0) return;
+  const int n = int(*asked);
+  if (n > limit.ii) {
+    limit.raise(n, fmt::format("#pragma ii {}", n));
+  } else if (n < limit.ii && n >= limit.unchained_ii && limit.chained_into_ii) {
+    limit.ii = n;
+    limit.reason = fmt::format(
+        "#pragma ii {}: the loop-carried chain is chained into {} cycle{} (it bounds the clock)", n,
+        n, n == 1 ? "" : "s");
+  } else if (n < limit.ii) {
+    limit.reason += fmt::format(
+        "; #pragma ii {} cannot be met (aoc stops with an error when it cannot achieve the II)", n);
   }
 }
 
@@ -317,9 +342,8 @@ void limit_by_concurrency(const llvm::Loop& loop, const LevelSchedule& s, const 
 // Accesses to one memory beyond its ports take turns (memories.hpp).
 void limit_by_ports(const llvm::Loop& loop, const PortLimits& ports, IiLimit& limit) {
   const auto it = ports.find(&loop);
-  if (it == ports.end() || it->second.ii <= limit.ii) return;
-  limit.ii = it->second.ii;
-  limit.reason = it->second.reason;
+  if (it == ports.end()) return;
+  limit.raise(it->second.ii, it->second.reason);
 }
 
 bool has_channel_operation(const LevelSchedule& s) {

@@ -1,6 +1,7 @@
 // A single-work-item loop carrying one value: -D STEPS=N adds and exclusive-ors on it an
 // iteration (an add takes a cycle, a logic operation none), and -D MULTIPLY=1 a multiply after
-// them (a DSP block, several cycles). -D TARGET_MHZ=F asks aoc to pipeline it for F MHz.
+// them (a DSP block, several cycles). -D TARGET_MHZ=F asks aoc to pipeline it for F MHz, and
+// -D LOOP_II=N asks the loop's II (#pragma ii).
 #ifndef STEPS
 #define STEPS 2
 #endif
@@ -15,6 +16,9 @@ __attribute__((max_global_work_dim(0)))
 __kernel void recurrence_chain(__global const int* restrict in, __global int* restrict out,
                                int n) {
   int state = 1;
+#ifdef LOOP_II
+#pragma ii LOOP_II
+#endif
   for (int i = 0; i < n; i++) {
     const int x = in[i];
 #pragma unroll

@@ -435,6 +435,25 @@ TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheCloc
   EXPECT_NEAR(*slow.recurrence_fmax_mhz, 1000.0 / (chain_ns[4] + setup_ns), 1e-9);
   EXPECT_EQ(fast.ii, int(std::ceil(chain_ns[4] / (1000.0 / 400 - setup_ns) - 1e-9)));
   EXPECT_GT(fast.ii, ii[4]);
+  // #pragma ii N below the chain's cycles chains it into N and the clock falls; a multiply's
+  // cycles cannot be cut, and the loop's reason says the pragma cannot be met.
+  for (const int n : {1, 2}) {
+    SCOPED_TRACE(n);
+    const LoopEstimate asked =
+        only_kernel(
+            estimate("recurrence_chain.cl", {{"STEPS", "8"}, {"LOOP_II", std::to_string(n)}}))
+            .loops.at(0);
+    EXPECT_EQ(asked.ii, n) << asked.ii_reason;
+    ASSERT_TRUE(asked.recurrence_fmax_mhz.has_value());
+    EXPECT_NEAR(*asked.recurrence_fmax_mhz, 1000.0 / (chain_ns[8] / n + setup_ns), 1e-9);
+  }
+  const LoopEstimate unmet =
+      only_kernel(
+          estimate("recurrence_chain.cl", {{"STEPS", "2"}, {"MULTIPLY", "1"}, {"LOOP_II", "2"}}))
+          .loops.at(0);
+  EXPECT_EQ(unmet.ii, multiply.loops[0].ii);
+  EXPECT_NE(unmet.ii_reason.find("#pragma ii 2 cannot be met"), std::string::npos)
+      << unmet.ii_reason;
 }
 
 // recurrence_shapes.cl: a value updated on some iterations only keeps its floating-point add's
