@@ -260,6 +260,8 @@ void limit_by_memory_pairs(const llvm::Value* object,
     for (const llvm::Instruction* store : accesses) {
       if (!llvm::isa<llvm::StoreInst>(store)) continue;
       const int rec = std::max(0, s.finish.at(store) - s.start.at(load));
+      // Even below the II: no pragma cuts a memory's cycles.
+      limit.unchained_ii = std::max(limit.unchained_ii, rec);
       if (rec > limit.ii)
         limit.raise(
             rec, fmt::format("loop-carried dependence through memory {} (load {} -> store {}, {} "

@@ -454,6 +454,25 @@ TEST(EstimatorSensitivity, ALoopCarriedChainOfSingleCycleOperationsTradesTheCloc
   EXPECT_EQ(unmet.ii, multiply.loops[0].ii);
   EXPECT_NE(unmet.ii_reason.find("#pragma ii 2 cannot be met"), std::string::npos)
       << unmet.ii_reason;
+  // Nor can a memory's cycles, even below the chain's II: a table read, counted and written
+  // back at a data-dependent word each iteration.
+  const int memory_cycles = stratixv().op("local_load").latency_cycles +
+                            stratixv().op("add").latency_cycles +
+                            stratixv().op("local_store").latency_cycles;
+  const auto with_table = [](int pragma_ii) {
+    const KernelEstimate k = only_kernel(
+        estimate("recurrence_chain.cl",
+                 {{"STEPS", "12"}, {"HISTOGRAM", "1"}, {"LOOP_II", std::to_string(pragma_ii)}}));
+    for (const LoopEstimate& loop : k.loops)
+      if (!loop.trip_count) return loop;  // the input loop (the table's are 256 trips)
+    throw std::runtime_error("no loop of n trips");
+  };
+  const LoopEstimate at_memory = with_table(memory_cycles);
+  EXPECT_EQ(at_memory.ii, memory_cycles) << at_memory.ii_reason;
+  const LoopEstimate below_memory = with_table(memory_cycles - 1);
+  EXPECT_GT(below_memory.ii, memory_cycles) << below_memory.ii_reason;  // the chain's, unchanged
+  EXPECT_NE(below_memory.ii_reason.find("cannot be met"), std::string::npos)
+      << below_memory.ii_reason;
 }
 
 // recurrence_shapes.cl: a value updated on some iterations only keeps its floating-point add's
