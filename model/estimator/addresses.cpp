@@ -5,9 +5,6 @@
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Instructions.h>
 
-#include <set>
-#include <vector>
-
 #include "estimator/call_classes.hpp"
 #include "estimator/ir_facts.hpp"
 
@@ -108,17 +105,9 @@ bool is_lane_id(const llvm::Value* v) {
 }  // namespace
 
 bool depends_on_lane(const llvm::Value& value) {
-  std::vector<const llvm::Value*> pending{&value};
-  std::set<const llvm::Value*> seen;
-  while (!pending.empty()) {
-    const llvm::Value* v = pending.back();
-    pending.pop_back();
-    if (!seen.insert(v).second) continue;
-    if (seen.size() > 4096 || is_lane_id(v)) return true;  // too far to tell: assume it does
-    if (const auto* inst = llvm::dyn_cast<llvm::Instruction>(v))
-      for (const llvm::Use& use : inst->operands()) pending.push_back(use.get());
-  }
-  return false;
+  // Too far to tell: assume it does.
+  return computed_from(
+      &value, [](const llvm::Instruction& inst) { return is_lane_id(&inst); }, true);
 }
 
 std::optional<int64_t> lane_stride(const LinearAddress& address) {

@@ -8,6 +8,9 @@
 #include <llvm/IR/Instructions.h>
 #include <llvm/IR/Metadata.h>
 
+#include <set>
+#include <vector>
+
 #include "estimator/ir_queries.hpp"
 #include "frontend/debug_location.hpp"
 
@@ -107,6 +110,24 @@ std::string object_name(const llvm::Value* object, const llvm::Function& kernel)
     return fmt::format("argument {}", arg->getArgNo());
   }
   return "memory";
+}
+
+bool computed_from(const llvm::Value* value,
+                   const std::function<bool(const llvm::Instruction&)>& is_source,
+                   bool when_too_far) {
+  std::vector<const llvm::Value*> pending{value};
+  std::set<const llvm::Value*> seen;
+  while (!pending.empty()) {
+    const llvm::Value* v = pending.back();
+    pending.pop_back();
+    if (!seen.insert(v).second) continue;
+    if (seen.size() > 4096) return when_too_far;
+    const auto* inst = llvm::dyn_cast<llvm::Instruction>(v);
+    if (!inst) continue;
+    if (is_source(*inst)) return true;
+    for (const llvm::Use& use : inst->operands()) pending.push_back(use.get());
+  }
+  return false;
 }
 
 }  // namespace threefold::model::detail

@@ -2,6 +2,7 @@
 // What the estimator reads off one instruction or value of kernel IR: widths in bits, the memory
 // a load or store touches, and the names reports give memories and kernel arguments. No figure of
 // the cost model is here. Internal to the estimator.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -59,6 +60,12 @@ std::string line_of(const llvm::Instruction& inst);
 // An atomic's pointer operand: of an atomicrmw or cmpxchg, or a call's first argument (an
 // atomic built-in; callers know the call is one).
 const llvm::Value* atomic_pointer(const llvm::Instruction& inst);
+
+// Whether `value` is computed (through operands, within the function) from an instruction
+// `is_source` accepts; past 4,096 values the walk stops and answers `when_too_far`.
+bool computed_from(const llvm::Value* value,
+                   const std::function<bool(const llvm::Instruction&)>& is_source,
+                   bool when_too_far = false);
 
 // A memory's or channel's name: its IR name, the kernel argument's source name, or a placeholder.
 std::string object_name(const llvm::Value* object, const llvm::Function& kernel);

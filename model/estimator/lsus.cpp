@@ -37,24 +37,6 @@ namespace threefold::model::detail {
 
 namespace {
 
-// Whether `value` is computed (through operands, within the function) from a value `is_source`
-// accepts.
-template <typename Predicate>
-bool computed_from(const llvm::Value* value, Predicate is_source) {
-  std::vector<const llvm::Value*> pending{value};
-  std::set<const llvm::Value*> seen;
-  while (!pending.empty()) {
-    const llvm::Value* v = pending.back();
-    pending.pop_back();
-    if (!seen.insert(v).second || seen.size() > 4096) continue;
-    const auto* inst = llvm::dyn_cast<llvm::Instruction>(v);
-    if (!inst) continue;
-    if (is_source(*inst)) return true;
-    for (const llvm::Use& use : inst->operands()) pending.push_back(use.get());
-  }
-  return false;
-}
-
 bool is_work_item_id(const llvm::Instruction& inst) {
   auto* call = llvm::dyn_cast<llvm::CallInst>(&inst);
   return call && call_class(*call) == std::optional<std::string>("work_item_id");
